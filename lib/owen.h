@@ -1,0 +1,76 @@
+/* owen.h - hash-based Owen (nested uniform) scrambling, the nested index
+ * permutation, and the seed hashing of PIXEL mode. */
+#ifndef ZT_OWEN_H
+#define ZT_OWEN_H
+
+#include <stdint.h>
+
+#include "bits.h"
+
+/* A 64-bit finalizer (splitmix64's): a bijection whose every output bit
+ * depends on every input bit.  Used to derive per-pixel and per-dimension
+ * keys; never in a place where only some bits may depend on others. */
+static inline uint64_t zt_mix64(uint64_t z)
+{
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+/*
+ * Nested uniform scrambling in the bit-reversed domain.  Here bit 0 is the
+ * most significant digit of the point, so Owen's rule "digit k is flipped
+ * by a random function of digits 1..k-1" becomes "bit c is flipped by a
+ * function of bits 0..c-1 only", which is what multiplication by an even
+ * constant, addition and multiplication by an odd constant do: carries
+ * only move upward.  The constants are Vegdahl's improved Laine-Karras hash
+ * ("Building a Better LK Hash", 2021); the original LK constants leave
+ * about half of the low-8-bit outcomes unreachable, this one does not
+ * (tests/test_owen.c checks per-bit uniformity across keys).
+ */
+static inline uint32_t zt_owen_rev(uint32_t x, uint32_t key)
+{
+    x ^= x * 0x3d20adeau;
+    x += key;
+    x *= (key >> 16) | 1u;
+    x ^= x * 0x05526c56u;
+    x ^= x * 0x53a22864u;
+    return x;
+}
+
+/* Owen scrambling of a point's 32-bit value v (bit 31 most significant). */
+static inline uint32_t zt_owen32(uint32_t v, uint32_t key)
+{
+    return zt_reverse32(zt_owen_rev(zt_reverse32(v), key));
+}
+
+/* Nested uniform permutation of the indices [0, 2^bits): bit b of the
+ * result is i's bit b flipped by a function of i's bits above b, so every
+ * aligned block of 2^m indices maps onto an aligned block of 2^m indices
+ * (Burley 2020's "shuffle" of the sample order).  0 <= bits <= 32. */
+static inline uint32_t zt_index_perm(uint32_t i, uint32_t key, unsigned bits)
+{
+    if (bits == 0)
+        return 0;
+    /* zt_owen32 flips bit b by the bits above b only; shifting the index
+     * to the top makes the low (32 - bits) garbage bits fall off again. */
+    return zt_owen32(i << (32u - bits), key) >> (32u - bits);
+}
+
+/* Second Sobol' coordinate of index i, in the bit-reversed domain.  Its
+ * bit j is the XOR of i's bits k over every k whose bits contain j's
+ * (k & j == j): a superset-sum over GF(2) on 5-bit positions, done in five
+ * shift-mask-xor steps, one per position bit t (bit k takes bit k + t for
+ * every k without bit t).  zt_reverse32 of this is the Gray-code loop's
+ * y for natural-order index i. */
+static inline uint32_t zt_sobol1_rev(uint32_t i)
+{
+    i ^= (i >> 1) & 0x55555555u;
+    i ^= (i >> 2) & 0x33333333u;
+    i ^= (i >> 4) & 0x0f0f0f0fu;
+    i ^= (i >> 8) & 0x00ff00ffu;
+    i ^= (i >> 16) & 0x0000ffffu;
+    return i;
+}
+
+#endif

@@ -1,0 +1,21 @@
+# tests/meson.build - the C tests; the same list as tests/tests.mk.
+lib_inc = include_directories('../lib')
+c_tests = [
+  'test_status', 'test_options', 'test_stateless', 'test_pcg32',
+  'test_pbrt3', 'test_lifecycle',
+]
+foreach t : c_tests
+  exe = executable(t, t + '.c',
+    include_directories : lib_inc,
+    dependencies : zerotwo_static_dep)
+  test(t, exe, timeout : 300)
+endforeach
+
+pbrt3_stream = executable('pbrt3_stream', 'pbrt3_stream.c',
+  dependencies : zerotwo_static_dep)
+sh = find_program('sh')
+foreach v : ['01', '02', '03', '04', '05', '06', '07', '08']
+  test('pbrt3-vector-' + v, sh,
+    args : [files('check_vector.sh'), pbrt3_stream,
+            files('vectors/pbrt3/' + v + '.txt')])
+endforeach

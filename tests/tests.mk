@@ -1,0 +1,21 @@
+# tests/tests.mk - the C tests (included by the top Makefile).
+# Every tests/test_*.c is one program; the pbrt-v3 streams are one test
+# each through tests/pbrt3_stream.c.
+
+TEST_SRC   := $(wildcard tests/test_*.c)
+TEST_BIN   := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
+TEST_DRV   := $(B)/tests/pbrt3_stream
+VECTORS    := $(sort $(wildcard tests/vectors/pbrt3/*.txt))
+TEST_HDR   := tests/check.h
+
+$(B)/tests/%: tests/%.c $(STATIC) $(TEST_HDR) | $(B)/tests
+	$(CC) $(ZT_CFLAGS) -Ilib $< -o $@ $(STATIC) -lm $(ZT_LDFLAGS)
+
+C_TESTS := $(TEST_BIN) $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(TEST_DRV) $(v)")
+
+CHECK_DEPS  += $(TEST_BIN) $(TEST_DRV)
+CHECK_TESTS += $(C_TESTS)
+
+.PHONY: check-c
+check-c: $(TEST_BIN) $(TEST_DRV)
+	@sh tests/runner.sh $(C_TESTS)
