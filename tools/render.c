@@ -1,0 +1,287 @@
+/*
+ * tools/render.c - the five samplers of zt-render driving the demo scene.
+ * libzerotwo, libc and libm only.
+ */
+#include "render.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include <zerotwo.h>
+
+static const char *const kind_names[SAMPLER_COUNT] = {
+    "pixel-owen", "pixel-xor", "pbrt3", "random", "stratified"};
+
+int sampler_kind_parse(const char *name)
+{
+    int k;
+    if (name == NULL)
+        return -1;
+    for (k = 0; k < SAMPLER_COUNT; k++)
+        if (strcmp(name, kind_names[k]) == 0)
+            return k;
+    return -1;
+}
+
+const char *sampler_kind_name(int kind)
+{
+    return (kind >= 0 && kind < SAMPLER_COUNT) ? kind_names[kind] : "unknown";
+}
+
+static int is_zt(int kind)
+{
+    return kind == SAMPLER_PIXEL_OWEN || kind == SAMPLER_PIXEL_XOR ||
+           kind == SAMPLER_PBRT3;
+}
+
+int render_supports_no_shuffle(int kind) { return is_zt(kind); }
+
+int render_effective_spp(int kind, int spp)
+{
+    if (kind < 0 || kind >= SAMPLER_COUNT || spp < 1)
+        return -1;
+    return is_zt(kind) ? (int)zt_round_count(NULL, spp) : spp;
+}
+
+/* ------------------------------------------------------- PCG32 baseline */
+
+typedef struct pcg32 {
+    uint64_t state, inc;
+} pcg32;
+
+static uint32_t pcg32_next(pcg32 *r)
+{
+    uint64_t old = r->state;
+    uint32_t xs = (uint32_t)(((old >> 18) ^ old) >> 27);
+    uint32_t rot = (uint32_t)(old >> 59);
+    r->state = old * 6364136223846793005ULL + r->inc;
+    return (xs >> rot) | (xs << ((32u - rot) & 31u));
+}
+
+static void pcg32_seed(pcg32 *r, uint64_t initstate, uint64_t initseq)
+{
+    r->state = 0u;
+    r->inc = (initseq << 1) | 1u;
+    pcg32_next(r);
+    r->state += initstate;
+    pcg32_next(r);
+}
+
+/* in [0, 1): 32 random bits */
+static double pcg32_unit(pcg32 *r) { return pcg32_next(r) * (1.0 / 4294967296.0); }
+
+/* uniform in [0, n), n >= 1, without modulo bias */
+static uint32_t pcg32_bounded(pcg32 *r, uint32_t n)
+{
+    uint32_t threshold = (0u - n) % n;
+    for (;;) {
+        uint32_t v = pcg32_next(r);
+        if (v >= threshold)
+            return v % n;
+    }
+}
+
+static uint64_t splitmix64(uint64_t x)
+{
+    x += 0x9E3779B97F4A7C15ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return x ^ (x >> 31);
+}
+
+static void pixel_rng(pcg32 *r, uint64_t seed, int kind, int px, int py)
+{
+    uint64_t pix = ((uint64_t)(uint32_t)py << 32) | (uint32_t)px;
+    pcg32_seed(r, splitmix64(seed ^ splitmix64(pix) ^ (uint64_t)kind), pix);
+}
+
+/* a x b = n with a <= b, a the largest divisor <= sqrt(n) */
+static void factor(int n, int *a, int *b)
+{
+    int d, best = 1;
+    for (d = 1; (long)d * d <= n; d++)
+        if (n % d == 0)
+            best = d;
+    *a = best;
+    *b = n / best;
+}
+
+static void jitter_grid(pcg32 *r, int n, double *xy)
+{
+    int a, b, i, j, k = 0;
+    factor(n, &a, &b);
+    for (j = 0; j < a; j++)
+        for (i = 0; i < b; i++, k++) {
+            xy[2 * k] = (i + pcg32_unit(r)) / b;
+            xy[2 * k + 1] = (j + pcg32_unit(r)) / a;
+        }
+}
+
+static void shuffle_pairs(pcg32 *r, int n, double *xy)
+{
+    int i;
+    for (i = n - 1; i > 0; i--) {
+        int j = (int)pcg32_bounded(r, (uint32_t)i + 1u);
+        double tx = xy[2 * i], ty = xy[2 * i + 1];
+        xy[2 * i] = xy[2 * j];
+        xy[2 * i + 1] = xy[2 * j + 1];
+        xy[2 * j] = tx;
+        xy[2 * j + 1] = ty;
+    }
+}
+
+static int render_baseline(const zt_scene *sc, int kind, int spp, int n,
+                           uint64_t seed, float *est)
+{
+    double *film = NULL, *light = NULL;
+    int px, py, s, k;
+
+    if ((size_t)spp > ((size_t)-1) / 16u / (size_t)n)
+        return 1;
+    if (kind == SAMPLER_STRATIFIED) {
+        film = malloc(sizeof(double) * 2u * (size_t)spp);
+        light = malloc(sizeof(double) * 2u * (size_t)spp * (size_t)n);
+        if (film == NULL || light == NULL) {
+            free(film);
+            free(light);
+            return 1;
+        }
+    }
+    for (py = 0; py < sc->height; py++)
+        for (px = 0; px < sc->width; px++) {
+            pcg32 r;
+            double sum = 0.0;
+            pixel_rng(&r, seed, kind, px, py);
+            if (kind == SAMPLER_STRATIFIED) {
+                jitter_grid(&r, spp, film);
+                shuffle_pairs(&r, spp, film);
+                jitter_grid(&r, spp * n, light);
+                shuffle_pairs(&r, spp * n, light);
+            }
+            for (s = 0; s < spp; s++) {
+                double fx, fy, acc = 0.0;
+                if (kind == SAMPLER_STRATIFIED) {
+                    fx = px + film[2 * s];
+                    fy = py + film[2 * s + 1];
+                } else {
+                    fx = px + pcg32_unit(&r);
+                    fy = py + pcg32_unit(&r);
+                }
+                for (k = 0; k < n; k++) {
+                    double u, v;
+                    if (kind == SAMPLER_STRATIFIED) {
+                        u = light[2 * ((size_t)s * n + k)];
+                        v = light[2 * ((size_t)s * n + k) + 1];
+                    } else {
+                        u = pcg32_unit(&r);
+                        v = pcg32_unit(&r);
+                    }
+                    acc += scene_estimate(sc, fx, fy, u, v);
+                }
+                sum += acc / n;
+            }
+            est[(size_t)py * sc->width + px] = (float)(sum / spp);
+        }
+    free(film);
+    free(light);
+    return 0;
+}
+
+/* ------------------------------------------------------ the zt samplers */
+
+/* Render pixels [x0,x1) x [y0,y1) in pbrt-v3's order (x fastest). */
+static int render_zt_block(const zt_scene *sc, zt_sampler *s, int n,
+                           int x0, int y0, int x1, int y1, float *est)
+{
+    int px, py, k;
+    for (py = y0; py < y1; py++)
+        for (px = x0; px < x1; px++) {
+            double sum = 0.0;
+            int64_t count = 0;
+            if (zt_start_pixel(s, px, py) != ZT_OK)
+                return 1;
+            do {
+                zt_float2 p = zt_get_2d(s);
+                const zt_float2 *l = zt_get_2d_array(s, n);
+                double acc = 0.0;
+                if (l == NULL || zt_sampler_last_error(s) != ZT_OK)
+                    return 1;
+                for (k = 0; k < n; k++)
+                    acc += scene_estimate(sc, px + (double)p.x, py + (double)p.y,
+                                          l[k].x, l[k].y);
+                sum += acc / n;
+                count++;
+            } while (zt_start_next_sample(s));
+            est[(size_t)py * sc->width + px] = (float)(sum / (double)count);
+        }
+    return 0;
+}
+
+static int render_zt(const zt_scene *sc, int kind, int spp, int n,
+                     uint64_t seed, int no_shuffle, float *est)
+{
+    zt_options o;
+    zt_sampler *s = NULL;
+    int rc = 1;
+
+    zt_options_init(&o);
+    o.samples_per_pixel = spp;
+    if (no_shuffle)
+        o.flags |= ZT_FLAG_NO_SHUFFLE;
+    if (kind == SAMPLER_PBRT3) {
+        o.mode = ZT_MODE_PBRT3;
+    } else {
+        o.mode = ZT_MODE_PIXEL;
+        o.scramble = kind == SAMPLER_PIXEL_OWEN ? ZT_SCRAMBLE_OWEN : ZT_SCRAMBLE_XOR;
+        o.seed = seed;
+    }
+    if (zt_sampler_create(&o, &s) != ZT_OK)
+        return 1;
+    if (zt_request_2d_array(s, n) != ZT_OK)
+        goto done;
+    if (kind == SAMPLER_PBRT3) {
+        /* pbrt-v3's SamplerIntegrator::Render: 16x16 tiles, one clone per
+           tile with seed tile.y * nTiles.x + tile.x, here offset by
+           seed * (number of tiles) so that seeds give disjoint streams */
+        int tiles_x = (sc->width + 15) / 16, tiles_y = (sc->height + 15) / 16;
+        int tx, ty;
+        for (ty = 0; ty < tiles_y; ty++)
+            for (tx = 0; tx < tiles_x; tx++) {
+                zt_sampler *t = NULL;
+                uint64_t ts = (uint64_t)ty * (uint64_t)tiles_x + (uint64_t)tx +
+                              seed * (uint64_t)tiles_x * (uint64_t)tiles_y;
+                int x1 = tx * 16 + 16, y1 = ty * 16 + 16, bad;
+                if (zt_sampler_clone(s, ts, &t) != ZT_OK)
+                    goto done;
+                bad = render_zt_block(sc, t, n, tx * 16, ty * 16,
+                                      x1 < sc->width ? x1 : sc->width,
+                                      y1 < sc->height ? y1 : sc->height, est);
+                zt_sampler_destroy(t);
+                if (bad)
+                    goto done;
+            }
+        rc = 0;
+    } else {
+        rc = render_zt_block(sc, s, n, 0, 0, sc->width, sc->height, est);
+    }
+done:
+    zt_sampler_destroy(s);
+    return rc;
+}
+
+int render_image(const zt_scene *sc, int kind, int spp, int light_samples,
+                 uint64_t seed, int no_shuffle, float *estimate)
+{
+    if (sc == NULL || estimate == NULL || spp < 1 || light_samples < 1 ||
+        kind < 0 || kind >= SAMPLER_COUNT || sc->width < 1 || sc->height < 1)
+        return 1;
+    if (is_zt(kind)) {
+        int n = (int)zt_round_count(NULL, light_samples);
+        if (n < 1)
+            return 1;
+        return render_zt(sc, kind, spp, n, seed, no_shuffle, estimate);
+    }
+    if (no_shuffle)
+        return 1; /* meaningless for the baselines */
+    return render_baseline(sc, kind, spp, light_samples, seed, estimate);
+}

@@ -1,0 +1,48 @@
+/*
+ * tools/render.h - the five samplers driving the demo scene.
+ *
+ * Per camera sample: the film position from the first 2D dimension
+ * (zt_get_2d), then light_samples light points from one 2D array
+ * (zt_request_2d_array), each a shadow ray of one bounce of direct light;
+ * the sample's value is their mean, the pixel's the mean of its samples.
+ *
+ *   pixel-owen  ZT_MODE_PIXEL, Owen scrambling, options.seed = seed
+ *   pixel-xor   ZT_MODE_PIXEL, XOR scrambling,  options.seed = seed
+ *   pbrt3       ZT_MODE_PBRT3; as pbrt-v3's SamplerIntegrator, one clone
+ *               per 16x16 tile with seed tile.y * nTiles.x + tile.x +
+ *               seed * nTiles.x * nTiles.y (seed 0 is pbrt-v3 exactly),
+ *               pixels of a tile in pbrt-v3's order (x fastest)
+ *   random      PCG32 (written here), one stream per pixel
+ *   stratified  jittered: the film positions on a jittered a x b grid
+ *               (a*b = spp, a and b as close as possible), the spp*n
+ *               light points on a jittered grid, randomly permuted
+ *               among the samples
+ *
+ * Depends on libzerotwo, libc and libm only.
+ */
+#ifndef ZT_TOOLS_RENDER_H
+#define ZT_TOOLS_RENDER_H
+
+#include <stdint.h>
+
+#include "scene.h"
+
+enum { SAMPLER_PIXEL_OWEN, SAMPLER_PIXEL_XOR, SAMPLER_PBRT3, SAMPLER_RANDOM, SAMPLER_STRATIFIED, SAMPLER_COUNT };
+int         sampler_kind_parse(const char *name);   /* -1 if unknown */
+const char *sampler_kind_name(int kind);
+/* Render every pixel with spp samples (rounded to a power of two for the zt
+   samplers), light_samples light samples per camera sample; estimate[w*h]
+   row-major. seed picks an independent randomisation (PBRT3: clone per
+   16x16 tile with pbrt-v3's tile seed + seed offset, documented). Returns 0,
+   or non-zero on error. */
+int render_image(const zt_scene *sc, int kind, int spp, int light_samples,
+                 uint64_t seed, int no_shuffle, float *estimate);
+
+/* The samples per pixel render_image really takes for kind and spp (the
+   zt samplers round up to a power of two); -1 if spp < 1 or kind is
+   unknown. */
+int render_effective_spp(int kind, int spp);
+/* 1 if kind supports no_shuffle (pixel-owen, pixel-xor, pbrt3), else 0 */
+int render_supports_no_shuffle(int kind);
+
+#endif /* ZT_TOOLS_RENDER_H */
