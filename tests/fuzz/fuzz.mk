@@ -1,0 +1,76 @@
+# tests/fuzz/fuzz.mk - the libFuzzer target, the corpus replay, and the
+# C tests under valgrind (included by the top Makefile).
+#
+#   make fuzz FUZZ_SECONDS=600   fuzz for that long (new inputs go to
+#                                $(FUZZ_B)/corpus, findings to $(FUZZ_B)/)
+#   make fuzz-ci                 a fixed number of executions (FUZZ_RUNS,
+#                                at least 10^6) from the committed corpus;
+#                                fails on any finding
+#   make check-valgrind          every C test of tests/tests.mk and the
+#                                corpus replay under valgrind: no error,
+#                                no definite or indirect leak
+#
+# The target needs clang with libFuzzer (Debian: clang, libclang-rt-14-dev).
+# The corpus replay (make check) needs only $(CC).
+
+FUZZ_CC      ?= clang
+FUZZ_B       ?= $(B)/fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_RUNS    ?= 1000000
+FUZZ_SEED    ?= 1
+FUZZ_CORPUS  := tests/fuzz/corpus
+FUZZ_SRC     := tests/fuzz/fuzz_api.c
+FUZZ_BIN     := $(FUZZ_B)/fuzz_api
+FUZZ_REPLAY  := $(B)/tests/fuzz_replay
+FUZZ_CFLAGS   = -std=c99 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off \
+  -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
+  -fno-sanitize-recover=all -Iinclude -Ilib
+# libFuzzer: bounded input, memory and time per input; stop on the first
+# finding and leave the reproducer in $(FUZZ_B)/.
+FUZZ_ARGS     = -max_len=2048 -rss_limit_mb=2048 -timeout=10 \
+  -artifact_prefix=$(FUZZ_B)/ -print_final_stats=1
+VALGRIND      = valgrind -q --error-exitcode=1 --leak-check=full \
+  --errors-for-leak-kinds=definite,indirect
+VG_DRV        := $(B)/tests/vg-pbrt3_stream
+
+.PHONY: fuzz fuzz-ci check-valgrind
+
+$(FUZZ_B):
+	mkdir -p $@
+
+# The library is compiled in (instrumented), not linked from $(STATIC).
+$(FUZZ_BIN): $(FUZZ_SRC) $(LIB_SRC) $(LIB_HDR) | $(FUZZ_B)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_SRC) $(LIB_SRC) -lm -o $@
+
+fuzz: $(FUZZ_BIN)
+	mkdir -p $(FUZZ_B)/corpus
+	$(FUZZ_BIN) $(FUZZ_ARGS) -max_total_time=$(FUZZ_SECONDS) \
+	  $(FUZZ_B)/corpus $(FUZZ_CORPUS)
+
+# A fresh scratch corpus each time: the committed one is only read.
+fuzz-ci: $(FUZZ_BIN)
+	rm -rf $(FUZZ_B)/ci-corpus && mkdir -p $(FUZZ_B)/ci-corpus
+	$(FUZZ_BIN) $(FUZZ_ARGS) -runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED) \
+	  $(FUZZ_B)/ci-corpus $(FUZZ_CORPUS)
+	rm -rf $(FUZZ_B)/ci-corpus
+
+# The corpus replayed by a plain build: one test of make check.
+$(FUZZ_REPLAY): $(FUZZ_SRC) tests/fuzz/replay.c $(STATIC) | $(B)/tests
+	$(CC) $(ZT_CFLAGS) $(FUZZ_SRC) tests/fuzz/replay.c -o $@ $(STATIC) -lm $(ZT_LDFLAGS)
+
+CHECK_DEPS  += $(FUZZ_REPLAY)
+CHECK_TESTS += "$(FUZZ_REPLAY) $(FUZZ_CORPUS)/*"
+
+# check_vector.sh runs its driver as one word: a wrapper puts valgrind
+# in front of it.
+$(VG_DRV): $(TEST_DRV) tests/fuzz/fuzz.mk
+	printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' "$(abspath $(TEST_DRV))" > $@
+	chmod +x $@
+
+# The same programs as tests/tests.mk's C_TESTS, each run by valgrind.
+VG_TESTS := $(foreach t,$(TEST_BIN),"$(VALGRIND) $(t)") \
+  $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(VG_DRV) $(v)") \
+  "$(VALGRIND) $(FUZZ_REPLAY) $(FUZZ_CORPUS)/*"
+
+check-valgrind: $(TEST_BIN) $(TEST_DRV) $(VG_DRV) $(FUZZ_REPLAY)
+	@sh tests/runner.sh $(VG_TESTS)

@@ -1,0 +1,1039 @@
+/* fuzz_api.c - libFuzzer target: the input is a program of API calls.
+ *
+ * The bytes decode into options (of any size and content) and then a
+ * sequence of calls with arbitrary arguments: requests, start_pixel,
+ * next, set_sample_number, gets, arrays with right and wrong counts,
+ * pixel_*, clone, destroy, calls on NULL, the stateless sequences.  After
+ * every call the target checks what SPEC.md states:
+ *
+ *   - the status is one the contract gives for that call in that state
+ *     (a small model of the handle tracks started / index / counters /
+ *     arrays); when several rules are broken at once any of their
+ *     statuses is accepted, since SPEC.md does not order them;
+ *   - zt_sampler_last_error is that status (const calls leave it);
+ *   - every float returned is in [0, 1) and normal (or 0); PIXEL mode
+ *     floats are multiples of 2^-24 (its exact conversion);
+ *   - a failed call changes nothing: handle A gets every call, its twin
+ *     B only the calls that succeeded on A, and every successful call
+ *     must give the same bits on both;
+ *   - PIXEL values depend only on (seed, x, y, i, d, ...): a get may be
+ *     re-derived with a fresh sampler by random access;
+ *   - PIXEL mode: arrays and pixel_* blocks are stratified / nets;
+ *     pixel_* equals what the gets return;
+ *   - a returned array stays unchanged until the sampler moves on.
+ *
+ * A violation prints what failed and aborts (a libFuzzer finding).  Work
+ * per input is bounded (big but valid sizes are skipped, see BUDGET) so
+ * that the target runs at thousands of executions per second; the big
+ * valid cases are in tests/test_hard_cases.c.
+ *
+ * Built by tests/fuzz/fuzz.mk with clang -fsanitize=fuzzer,address,
+ * undefined; tests/fuzz/replay.c gives it a main() to replay the corpus
+ * without libFuzzer (make check, valgrind).  Seed corpus: corpus/,
+ * written by make_corpus.py (which documents the byte encoding).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "zerotwo.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* ------------------------------------------------------------ failing */
+
+static void fail(const char *what, long long a, long long b)
+{
+    fprintf(stderr, "zerotwo fuzz invariant violated: %s (%lld, %lld)\n", what, a, b);
+    abort();
+}
+
+#define ENSURE(cond, what, a, b)                                          \
+    do {                                                                  \
+        if (!(cond))                                                      \
+            fail(what, (long long)(a), (long long)(b));                   \
+    } while (0)
+
+/* ------------------------------------------------------------ reading */
+
+typedef struct reader {
+    const uint8_t *p;
+    size_t n;
+} reader;
+
+static uint8_t u8(reader *r)
+{
+    if (r->n == 0)
+        return 0;
+    --r->n;
+    return *r->p++;
+}
+
+static uint32_t u32(reader *r)
+{
+    uint32_t v = 0;
+    int i;
+    for (i = 0; i < 4; ++i)
+        v |= (uint32_t)u8(r) << (8 * i);
+    return v;
+}
+
+static uint64_t u64(reader *r)
+{
+    uint64_t lo = u32(r);
+    return lo | (uint64_t)u32(r) << 32;
+}
+
+static int32_t to_i32(uint32_t u)
+{
+    return u <= (uint32_t)INT32_MAX ? (int32_t)u : -(int32_t)(~u) - 1;
+}
+
+static int64_t to_i64(uint64_t u)
+{
+    return u <= (uint64_t)INT64_MAX ? (int64_t)u : -(int64_t)(~u) - 1;
+}
+
+/* An int32 biased to the edges: small, 2^k, 2^k +- 1, extremes, raw. */
+static int32_t gi32(reader *r)
+{
+    uint8_t s = u8(r);
+    uint32_t p = 1u << (s & 31);
+    if (s < 0x80)
+        return (int32_t)s;
+    if (s < 0xa0)
+        return to_i32(p);
+    if (s < 0xc0)
+        return to_i32(p + 1u);
+    if (s < 0xe0)
+        return to_i32(p - 1u);
+    switch (s) {
+    case 0xe0: return INT32_MIN;
+    case 0xe1: return INT32_MAX;
+    case 0xe2: return -1;
+    case 0xe3: return -(int32_t)u8(r);
+    default: return to_i32(u32(r));
+    }
+}
+
+static int64_t gi64(reader *r)
+{
+    uint8_t s = u8(r);
+    uint64_t p = (uint64_t)1 << (s & 63);
+    if (s < 0x80)
+        return (int64_t)s;
+    if (s < 0xc0)
+        return to_i64(p);              /* 2^k, k = 0 .. 63 */
+    if (s < 0xe0)
+        return to_i64(((uint64_t)2 << (s & 31)) - 1u); /* 2^(k+1) - 1 */
+    switch (s) {
+    case 0xe0: return INT64_MIN;
+    case 0xe1: return INT64_MAX;
+    case 0xe2: return -1;
+    case 0xe3: return to_i64(p + 1u);
+    case 0xe4: return to_i64(((uint64_t)1 << (u8(r) & 63)) + 1u);
+    case 0xe5: return to_i64(((uint64_t)1 << (u8(r) & 63)) - 1u);
+    default: return to_i64(u64(r));
+    }
+}
+
+/* --------------------------------------------------------------- model */
+
+#define MAX_ARRAYS 16
+#define BUDGET 200000u       /* values computed per input, roughly */
+#define MAX_ARRAY_N 4096     /* largest array actually requested */
+#define MAX_PBRT3_PIXEL 16384u /* PBRT3 values per start_pixel */
+#define MAX_BULK 4096        /* largest spp given a pixel_* buffer */
+#define MAX_HELD 8
+
+#define BIT(st) (1u << (unsigned)(st))
+
+typedef struct held {
+    const void *ptr;
+    void *copy;
+    size_t bytes;
+} held;
+
+typedef struct model {
+    int32_t mode, scramble, dims;
+    uint32_t flags;
+    int64_t spp;
+    uint64_t seed;
+    int started;
+    int32_t px, py;
+    int64_t index;
+    int32_t dim[2], cursor[2], n_arr[2];
+    int32_t arr[2][MAX_ARRAYS];
+    uint64_t pixel_cost; /* PBRT3: values made per start_pixel */
+    int last;            /* expected last_error, -1 unknown */
+    /* the latest pixel_* result of the current pixel (compared with gets) */
+    int bulk_kind;       /* 0 none, 1 or 2 */
+    int32_t bulk_dim;
+    void *bulk;
+} model;
+
+typedef struct world {
+    zt_sampler *a, *b; /* a: every call; b: the successful ones */
+    model m;
+    uint64_t work;
+    held held[MAX_HELD];
+    int n_held;
+    int log_calls;
+} world;
+
+static int float_eq(float a, float b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void check_float(float f, int exact)
+{
+    ENSURE(f >= 0.0f && f < 1.0f, "float in [0,1)", (long long)(f * 1e9), 0);
+    ENSURE(f == 0.0f || isnormal(f), "float normal", 0, 0);
+    if (exact) {
+        float t = f * 16777216.0f; /* exact: f is k * 2^-24 */
+        ENSURE(t == floorf(t), "PIXEL float a multiple of 2^-24", (long long)t, 0);
+    }
+}
+
+static void check_status(zt_status st, unsigned want, const char *what)
+{
+    if (!(want & BIT(st))) {
+        fprintf(stderr, "call %s: status %d (%s), allowed mask 0x%x\n", what, (int)st,
+                zt_status_string(st), want);
+        fail("status as SPEC.md says", st, want);
+    }
+}
+
+static void check_last(world *w, const char *what)
+{
+    if (w->a && w->m.last >= 0 && zt_sampler_last_error(w->a) != w->m.last) {
+        fprintf(stderr, "after %s: last_error %d, wanted %d\n", what,
+                (int)zt_sampler_last_error(w->a), w->m.last);
+        fail("last_error is the latest call's status", zt_sampler_last_error(w->a), w->m.last);
+    }
+}
+
+static int is_pow2_or_0(int64_t n)
+{
+    return n >= 0 && (n & (n - 1)) == 0;
+}
+
+static unsigned log2u(uint64_t v)
+{
+    unsigned k = 0;
+    while (v > 1u) {
+        v >>= 1;
+        ++k;
+    }
+    return k;
+}
+
+/* ---------------------------------------------------------- nets, exact */
+
+static uint32_t fixed_of(float f)
+{
+    return (uint32_t)((double)f * 4294967296.0);
+}
+
+/* 2^m points (x, y) (y NULL: 1D) with stride, every aligned 2^k block
+ * stratified / a net for k <= m.  O(2^m * m^2): callers keep m small. */
+static void check_blocks(const float *xs, const float *ys, size_t stride, unsigned m,
+                         int only_full, const char *what)
+{
+    static unsigned char seen[1u << 12];
+    size_t n = (size_t)1 << m, start, i;
+    unsigned k, a;
+    for (k = only_full ? m : 0; k <= m; ++k) {
+        size_t bn = (size_t)1 << k;
+        for (start = 0; start < n; start += bn) {
+            for (a = 0; a <= (ys ? k : 0); ++a) {
+                unsigned b = k - a;
+                memset(seen, 0, bn);
+                for (i = start; i < start + bn; ++i) {
+                    uint32_t x = fixed_of(xs[i * stride]);
+                    size_t cell;
+                    if (ys) {
+                        uint32_t y = fixed_of(ys[i * stride]);
+                        size_t cx = a ? x >> (32 - a) : 0;
+                        size_t cy = b ? y >> (32 - b) : 0;
+                        cell = (cx << b) | cy;
+                    } else {
+                        cell = k ? x >> (32 - k) : 0;
+                    }
+                    if (seen[cell]) {
+                        fprintf(stderr, "%s: block [%zu, %zu) of 2^%u, shape 2^-%u x 2^-%u\n",
+                                what, start, start + bn, k, a, b);
+                        fail("every aligned power-of-two block a net", (long long)start, k);
+                    }
+                    seen[cell] = 1;
+                }
+            }
+        }
+    }
+}
+
+/* ----------------------------------------------------------- the pair */
+
+static void release_held(world *w)
+{
+    int i;
+    for (i = 0; i < w->n_held; ++i) {
+        ENSURE(memcmp(w->held[i].ptr, w->held[i].copy, w->held[i].bytes) == 0,
+               "array unchanged until the sampler moves", i, w->held[i].bytes);
+        free(w->held[i].copy);
+    }
+    w->n_held = 0;
+}
+
+static void hold(world *w, const void *p, size_t bytes)
+{
+    void *c;
+    if (w->n_held == MAX_HELD || bytes == 0)
+        return;
+    c = malloc(bytes);
+    if (!c)
+        return;
+    memcpy(c, p, bytes);
+    w->held[w->n_held].ptr = p;
+    w->held[w->n_held].copy = c;
+    w->held[w->n_held].bytes = bytes;
+    ++w->n_held;
+}
+
+static void drop_bulk(model *m)
+{
+    free(m->bulk);
+    m->bulk = NULL;
+    m->bulk_kind = 0;
+}
+
+static void drop_pair(world *w)
+{
+    release_held(w);
+    drop_bulk(&w->m);
+    zt_sampler_destroy(w->a);
+    zt_sampler_destroy(w->b);
+    w->a = w->b = NULL;
+}
+
+static void count_log(void *user, const char *message)
+{
+    ENSURE(message != NULL && strlen(message) > 0, "log message non-empty", 0, 0);
+    ++*(int *)user;
+}
+
+/* The effective options of a caller's struct, and the statuses SPEC.md
+ * allows for it. */
+static unsigned options_verdict(const zt_options *full, uint32_t size,
+                                const unsigned char *extra, size_t n_extra,
+                                model *out, int *rounds)
+{
+    zt_options e;
+    unsigned bad = 0;
+    size_t i;
+    int64_t spp, r;
+    zt_options_init(&e);
+    *rounds = 0;
+    if (size < 8u || size > 4096u)
+        return BIT(ZT_ERR_INVALID_ARGUMENT);
+    for (i = 0; i < n_extra; ++i)
+        if (extra[i])
+            bad |= BIT(ZT_ERR_UNSUPPORTED);
+#define COVER(f)                                                          \
+    if (offsetof(zt_options, f) + sizeof e.f <= size)                     \
+        e.f = full->f;
+    COVER(mode) COVER(scramble) COVER(sampled_dimensions) COVER(flags)
+    COVER(reserved) COVER(samples_per_pixel) COVER(seed)
+#undef COVER
+    if (e.mode != ZT_MODE_PIXEL && e.mode != ZT_MODE_PBRT3)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if (e.scramble < -1 || e.scramble > 2)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if ((e.flags & ~7u) || e.reserved)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if (e.mode == ZT_MODE_PBRT3 && e.sampled_dimensions < 0)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    spp = e.samples_per_pixel;
+    if (spp <= 0)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    else if (spp > ((int64_t)1 << 31))
+        bad |= BIT(ZT_ERR_TOO_LARGE);
+    else {
+        for (r = 1; r < spp; r <<= 1)
+            ;
+        if (r != spp) {
+            if (e.flags & ZT_FLAG_EXACT_SPP)
+                bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+            *rounds = 1;
+        }
+        spp = r;
+    }
+    if (e.mode == ZT_MODE_PBRT3 &&
+        ((e.scramble != ZT_SCRAMBLE_DEFAULT && e.scramble != ZT_SCRAMBLE_XOR) || e.seed))
+        bad |= BIT(ZT_ERR_UNSUPPORTED);
+    memset(out, 0, sizeof *out);
+    out->mode = e.mode;
+    out->scramble = e.scramble == ZT_SCRAMBLE_DEFAULT
+                        ? (e.mode == ZT_MODE_PBRT3 ? ZT_SCRAMBLE_XOR : ZT_SCRAMBLE_OWEN)
+                        : e.scramble;
+    out->dims = e.sampled_dimensions;
+    out->flags = e.flags;
+    out->spp = spp;
+    out->seed = e.seed;
+    out->pixel_cost = (uint64_t)spp * (1u + 2u * (uint64_t)(e.sampled_dimensions > 0 ? e.sampled_dimensions : 0));
+    out->last = -1;
+    return bad ? bad : BIT(ZT_OK);
+}
+
+static const uint32_t size_choices[] = {
+    0, 1, 4, 7, 8, 11, 12, 16, 20, 24, 28, 32, 36, 40, 48, 56, 63, 64,
+    65, 72, 80, 128, 4095, 4096, 4097, 65536, 0x80000000u, 0xffffffffu};
+
+/* Decode options and create the pair (a and b from the same bytes). */
+static void op_create(world *w, reader *r)
+{
+    uint8_t form = u8(r);
+    zt_options o;
+    uint32_t size = (uint32_t)sizeof o, alloc;
+    unsigned char *buf;
+    unsigned want;
+    model m;
+    int rounds = 0, logs_b = 0;
+    zt_sampler *a = NULL, *b = NULL;
+    zt_status st;
+
+    drop_pair(w);
+    if (form == 0) { /* NULL: all defaults */
+        zt_options d;
+        zt_options_init(&d);
+        want = options_verdict(&d, size, NULL, 0, &m, &rounds);
+        st = zt_sampler_create(NULL, &a);
+        check_status(st, want, "create(NULL)");
+        ENSURE(zt_sampler_create(NULL, &b) == ZT_OK, "twin create", 0, 0);
+        w->a = a;
+        w->b = b;
+        w->m = m;
+        ENSURE(zt_samples_per_pixel(a) == 16, "default spp 16", zt_samples_per_pixel(a), 16);
+        return;
+    }
+    zt_options_init(&o);
+    {
+        uint32_t present = u8(r) | (uint32_t)u8(r) << 8;
+        if (present & 1u)
+            o.mode = gi32(r);
+        if (present & 2u)
+            o.scramble = to_i32((uint32_t)gi32(r) - 1u);
+        if (present & 4u)
+            o.sampled_dimensions = gi32(r);
+        if (present & 8u)
+            o.flags = (uint32_t)gi32(r);
+        if (present & 16u)
+            o.reserved = (uint32_t)gi32(r);
+        if (present & 32u)
+            o.samples_per_pixel = gi64(r);
+        if (present & 64u)
+            o.seed = (uint64_t)gi64(r);
+        if (present & 128u) {
+            o.log = count_log;
+            o.log_user = &w->log_calls;
+        }
+        if (present & 256u) {
+            uint8_t c = u8(r);
+            if (c < sizeof size_choices / sizeof size_choices[0])
+                size = size_choices[c];
+            else if (c & 1u)
+                size = u8(r) | (uint32_t)u8(r) << 8;
+            else
+                size = u32(r);
+        }
+        if (present & 512u)
+            o.samples_per_pixel = (int64_t)1 << (u8(r) % 32); /* spp 2^k, k < 32 */
+        if (present & 1024u)
+            o.mode = ZT_MODE_PBRT3;
+        o.struct_size = size;
+        /* Bytes a newer caller would send: zero, or one nonzero byte. */
+        alloc = size < 4u ? 4u : (size > 4096u ? (uint32_t)sizeof o : size);
+        buf = (unsigned char *)calloc(1, alloc > sizeof o ? alloc : sizeof o);
+        if (!buf)
+            return;
+        memcpy(buf, &o, sizeof o);
+        if ((present & 2048u) && size > sizeof o && size <= 4096u)
+            buf[sizeof o + (u8(r) | (uint32_t)u8(r) << 8) % (size - sizeof o)] = (unsigned char)(u8(r) | 1u);
+        want = options_verdict(&o, size, buf + sizeof o,
+                               size > sizeof o && size <= 4096u ? size - sizeof o : 0, &m, &rounds);
+        /* A valid PBRT3 sampler costs spp * (1 + 2 * dims) per pixel: keep
+         * it small (the big ones are in tests/test_hard_cases.c). */
+        if (want == BIT(ZT_OK) && m.mode == ZT_MODE_PBRT3 && m.pixel_cost > MAX_PBRT3_PIXEL) {
+            free(buf);
+            return;
+        }
+        /* The exact-size buffer: ASan reports any read past it. */
+        {
+            unsigned char *exact = (unsigned char *)malloc(alloc);
+            if (!exact) {
+                free(buf);
+                return;
+            }
+            memcpy(exact, buf, alloc);
+            free(buf);
+            buf = exact;
+        }
+    }
+    w->log_calls = 0;
+    st = zt_sampler_create((const zt_options *)(void *)buf, &a);
+    check_status(st, want, "create");
+    ENSURE((st == ZT_OK) == (a != NULL), "*out set only on success", st, 0);
+    if (st == ZT_OK) {
+        int log_seen = o.log && offsetof(zt_options, log) + sizeof o.log <= size;
+        ENSURE(w->log_calls == (rounds && log_seen ? 1 : 0), "one warning when spp rounded",
+               w->log_calls, rounds);
+        ENSURE(zt_samples_per_pixel(a) == m.spp, "spp after rounding", zt_samples_per_pixel(a), m.spp);
+        w->log_calls = 0;
+        st = zt_sampler_create((const zt_options *)(void *)buf, &b);
+        ENSURE(st == ZT_OK && b, "twin create", st, 0);
+        (void)logs_b;
+        w->a = a;
+        w->b = b;
+        w->m = m;
+        w->work += m.mode == ZT_MODE_PBRT3 ? m.pixel_cost : 0;
+    } else {
+        ENSURE(w->log_calls <= 1, "at most one warning", w->log_calls, 0);
+    }
+    free(buf);
+}
+
+/* ------------------------------------------------------------- the ops */
+
+static void op_request(world *w, reader *r, int kind)
+{
+    model *m = &w->m;
+    int32_t n = gi32(r);
+    unsigned bad = 0;
+    zt_status st;
+    int k = kind - 1;
+    if (m->started)
+        bad |= BIT(ZT_ERR_BAD_STATE);
+    if (n < 0 || !is_pow2_or_0(n))
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if (n > (1 << 30))
+        bad |= BIT(ZT_ERR_TOO_LARGE);
+    if (m->mode == ZT_MODE_PIXEL && n > 0 && m->spp * (int64_t)n > ((int64_t)1 << 32))
+        bad |= BIT(ZT_ERR_TOO_LARGE);
+    if (m->mode == ZT_MODE_PBRT3 && n >= 0 && m->spp * (int64_t)(n > 1 ? n : 1) > ((int64_t)1 << 31))
+        bad |= BIT(ZT_ERR_TOO_LARGE);
+    if (!bad) {
+        /* Valid: skip what would be too big to run fast. */
+        uint64_t c = (uint64_t)m->spp * (uint64_t)(n > 1 ? n : 1);
+        if (n > MAX_ARRAY_N || m->n_arr[k] == MAX_ARRAYS)
+            return;
+        if (m->mode == ZT_MODE_PBRT3 && m->pixel_cost + c > MAX_PBRT3_PIXEL)
+            return;
+        if (m->mode == ZT_MODE_PBRT3)
+            m->pixel_cost += c;
+    }
+    st = kind == 1 ? zt_request_1d_array(w->a, n) : zt_request_2d_array(w->a, n);
+    check_status(st, bad ? bad : BIT(ZT_OK), "request");
+    m->last = st;
+    if (st == ZT_OK) {
+        zt_status sb = kind == 1 ? zt_request_1d_array(w->b, n) : zt_request_2d_array(w->b, n);
+        ENSURE(sb == ZT_OK, "twin request", sb, n);
+        m->arr[k][m->n_arr[k]++] = n;
+    }
+}
+
+static void moved(world *w)
+{
+    release_held(w);
+}
+
+static void op_start_pixel(world *w, reader *r)
+{
+    model *m = &w->m;
+    int32_t x = gi32(r), y = gi32(r);
+    zt_status st;
+    moved(w);
+    if (m->mode == ZT_MODE_PBRT3)
+        w->work += m->pixel_cost;
+    st = zt_start_pixel(w->a, x, y);
+    check_status(st, BIT(ZT_OK), "start_pixel");
+    ENSURE(zt_start_pixel(w->b, x, y) == ZT_OK, "twin start_pixel", 0, 0);
+    m->last = st;
+    m->started = 1;
+    m->px = x;
+    m->py = y;
+    m->index = 0;
+    m->cursor[0] = m->cursor[1] = 0;
+    drop_bulk(m);
+}
+
+static void new_sample(model *m)
+{
+    m->dim[0] = m->dim[1] = 0;
+    m->cursor[0] = m->cursor[1] = 0;
+}
+
+static void op_next(world *w)
+{
+    model *m = &w->m;
+    int ra = zt_start_next_sample(w->a), want;
+    if (!m->started) {
+        ENSURE(ra == 0, "next before start_pixel is 0", ra, 0);
+        m->last = ZT_ERR_BAD_STATE;
+        return;
+    }
+    moved(w);
+    new_sample(m);
+    if (m->index < m->spp)
+        ++m->index;
+    want = m->index < m->spp;
+    ENSURE(ra == want, "next: 1 while samples remain", ra, want);
+    ENSURE(zt_start_next_sample(w->b) == want, "twin next", 0, 0);
+    m->last = ZT_OK;
+}
+
+static void op_set(world *w, reader *r)
+{
+    model *m = &w->m;
+    int64_t i = gi64(r);
+    unsigned bad = 0;
+    int ra;
+    zt_status st;
+    if (u8(r) & 1u) /* an index inside the pixel */
+        i = m->spp ? (int64_t)((uint64_t)i % (uint64_t)m->spp) : 0;
+    if (!m->started)
+        bad |= BIT(ZT_ERR_BAD_STATE);
+    if (i < 0)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if (!bad)
+        moved(w);
+    ra = zt_set_sample_number(w->a, i);
+    st = zt_sampler_last_error(w->a);
+    check_status(st, bad ? bad : BIT(ZT_OK), "set_sample_number");
+    m->last = st;
+    if (bad) {
+        ENSURE(ra == 0, "failed set_sample_number is 0", ra, 0);
+        return;
+    }
+    ENSURE(ra == (i < m->spp), "set_sample_number: 1 iff index < spp", ra, i);
+    ENSURE(zt_set_sample_number(w->b, i) == ra, "twin set", 0, 0);
+    new_sample(m);
+    m->index = i;
+}
+
+static int in_sample(const model *m)
+{
+    return m->started && m->index < m->spp;
+}
+
+/* Is there a fresh sampler that must give the same value?  PIXEL only. */
+static zt_sampler *fresh_at(const model *m)
+{
+    zt_options o;
+    zt_sampler *f = NULL;
+    zt_options_init(&o);
+    o.mode = ZT_MODE_PIXEL;
+    o.scramble = m->scramble;
+    o.flags = m->flags;
+    o.samples_per_pixel = m->spp;
+    o.seed = m->seed;
+    ENSURE(zt_sampler_create(&o, &f) == ZT_OK, "fresh create", 0, 0);
+    ENSURE(zt_start_pixel(f, m->px, m->py) == ZT_OK, "fresh start", 0, 0);
+    ENSURE(zt_set_sample_number(f, m->index) == 1, "fresh set", m->index, m->spp);
+    return f;
+}
+
+static void op_get(world *w, int verify, int kind)
+{
+    model *m = &w->m;
+    int exact = m->mode == ZT_MODE_PIXEL;
+    int k = kind - 1;
+    int32_t d = m->dim[k];
+    zt_status st;
+    if (kind == 1) {
+        float fa = zt_get_1d(w->a), fb;
+        st = zt_sampler_last_error(w->a);
+        check_status(st, in_sample(m) ? BIT(ZT_OK) : BIT(ZT_ERR_BAD_STATE), "get_1d");
+        m->last = st;
+        if (st != ZT_OK) {
+            ENSURE(fa == 0.0f && !signbit(fa), "failed get_1d is 0", 0, 0);
+            return;
+        }
+        check_float(fa, exact);
+        fb = zt_get_1d(w->b);
+        ENSURE(memcmp(&fa, &fb, sizeof fa) == 0, "twin get_1d: same bits", m->index, d);
+        if (m->bulk_kind == 1 && m->bulk_dim == d)
+            ENSURE(memcmp(&fa, (float *)m->bulk + m->index, sizeof fa) == 0,
+                   "get_1d equals pixel_1d", m->index, d);
+        if (verify && exact && d <= 64) {
+            zt_sampler *f = fresh_at(m);
+            float ff = 0.0f;
+            int32_t j;
+            for (j = 0; j <= d; ++j)
+                ff = zt_get_1d(f);
+            ENSURE(memcmp(&fa, &ff, sizeof fa) == 0, "PIXEL get_1d by random access", m->index, d);
+            zt_sampler_destroy(f);
+            w->work += (uint64_t)d;
+        }
+    } else {
+        zt_float2 pa = zt_get_2d(w->a), pb;
+        st = zt_sampler_last_error(w->a);
+        check_status(st, in_sample(m) ? BIT(ZT_OK) : BIT(ZT_ERR_BAD_STATE), "get_2d");
+        m->last = st;
+        if (st != ZT_OK) {
+            ENSURE(pa.x == 0.0f && pa.y == 0.0f && !signbit(pa.x) && !signbit(pa.y),
+                   "failed get_2d is 0", 0, 0);
+            return;
+        }
+        check_float(pa.x, exact);
+        check_float(pa.y, exact);
+        pb = zt_get_2d(w->b);
+        ENSURE(memcmp(&pa, &pb, sizeof pa) == 0, "twin get_2d: same bits", m->index, d);
+        if (m->bulk_kind == 2 && m->bulk_dim == d)
+            ENSURE(memcmp(&pa, (zt_float2 *)m->bulk + m->index, sizeof pa) == 0,
+                   "get_2d equals pixel_2d", m->index, d);
+        if (verify && exact && d <= 64) {
+            zt_sampler *f = fresh_at(m);
+            zt_float2 ff = {0.0f, 0.0f};
+            int32_t j;
+            for (j = 0; j <= d; ++j)
+                ff = zt_get_2d(f);
+            ENSURE(memcmp(&pa, &ff, sizeof pa) == 0, "PIXEL get_2d by random access", m->index, d);
+            zt_sampler_destroy(f);
+            w->work += (uint64_t)d;
+        }
+    }
+    if (m->dim[k] < INT32_MAX)
+        ++m->dim[k];
+}
+
+static void op_get_array(world *w, reader *r, int kind)
+{
+    model *m = &w->m;
+    int k = kind - 1;
+    uint8_t how = u8(r);
+    int32_t n;
+    unsigned bad = 0;
+    const void *pa, *pb;
+    size_t elem = kind == 1 ? sizeof(float) : sizeof(zt_float2), i;
+    zt_status st;
+    if ((how & 3u) != 0 && m->cursor[k] < m->n_arr[k])
+        n = m->arr[k][m->cursor[k]]; /* the right count */
+    else
+        n = gi32(r); /* any count */
+    if (!m->started)
+        bad |= BIT(ZT_ERR_BAD_STATE);
+    if (m->cursor[k] >= m->n_arr[k] || m->arr[k][m->cursor[k]] != n)
+        bad |= BIT(ZT_ERR_ARRAY_MISMATCH);
+    if (m->index >= m->spp)
+        bad |= BIT(ZT_ERR_BAD_STATE);
+    pa = kind == 1 ? (const void *)zt_get_1d_array(w->a, n) : (const void *)zt_get_2d_array(w->a, n);
+    st = zt_sampler_last_error(w->a);
+    check_status(st, bad ? bad : BIT(ZT_OK), "get_array");
+    m->last = st;
+    ENSURE((pa != NULL) == (st == ZT_OK), "array NULL exactly on failure", st, n);
+    if (st != ZT_OK)
+        return;
+    pb = kind == 1 ? (const void *)zt_get_1d_array(w->b, n) : (const void *)zt_get_2d_array(w->b, n);
+    ENSURE(pb != NULL, "twin array", 0, 0);
+    ++m->cursor[k];
+    if (n == 0)
+        return; /* not to be dereferenced */
+    w->work += (uint64_t)n;
+    ENSURE(memcmp(pa, pb, (size_t)n * elem) == 0, "twin array: same bits", m->index, n);
+    for (i = 0; i < (size_t)n * (kind == 1 ? 1u : 2u); ++i)
+        check_float(((const float *)pa)[i], m->mode == ZT_MODE_PIXEL);
+    if (m->mode == ZT_MODE_PIXEL && n <= 256) {
+        /* SPEC: the n-point array of each sample is itself stratified. */
+        if (kind == 1)
+            check_blocks((const float *)pa, NULL, 1, log2u((uint64_t)n), 1, "1D array");
+        else
+            check_blocks(&((const zt_float2 *)pa)->x, &((const zt_float2 *)pa)->y, 2,
+                         log2u((uint64_t)n), 1, "2D array");
+        w->work += (uint64_t)n * 64u;
+    }
+    hold(w, pa, (size_t)n * elem);
+}
+
+static void op_bulk(world *w, reader *r, int kind)
+{
+    model *m = &w->m;
+    int32_t d = (u8(r) & 1u) ? gi32(r) : (int32_t)(u8(r) % 8u);
+    int give = m->spp <= MAX_BULK && (u8(r) & 7u) != 0;
+    size_t elem = kind == 1 ? sizeof(float) : sizeof(zt_float2), i;
+    void *out = give ? calloc((size_t)m->spp, elem) : NULL;
+    void *outb = give ? calloc((size_t)m->spp, elem) : NULL;
+    unsigned bad = 0;
+    zt_status st;
+    if (give && (!out || !outb)) {
+        free(out);
+        free(outb);
+        return;
+    }
+    if (!out || d < 0)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    if (!m->started)
+        bad |= BIT(ZT_ERR_BAD_STATE);
+    if (m->mode == ZT_MODE_PBRT3 && d >= m->dims)
+        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+    st = kind == 1 ? zt_pixel_1d(w->a, d, (float *)out) : zt_pixel_2d(w->a, d, (zt_float2 *)out);
+    check_status(st, bad ? bad : BIT(ZT_OK), "pixel_*");
+    m->last = st;
+    if (st == ZT_OK) {
+        zt_status sb = kind == 1 ? zt_pixel_1d(w->b, d, (float *)outb)
+                                 : zt_pixel_2d(w->b, d, (zt_float2 *)outb);
+        ENSURE(sb == ZT_OK, "twin pixel_*", sb, 0);
+        ENSURE(memcmp(out, outb, (size_t)m->spp * elem) == 0, "twin pixel_*: same bits", d, 0);
+        w->work += (uint64_t)m->spp;
+        for (i = 0; i < (size_t)m->spp * (kind == 1 ? 1u : 2u); ++i)
+            check_float(((const float *)out)[i], m->mode == ZT_MODE_PIXEL);
+        if (m->mode == ZT_MODE_PIXEL && m->spp <= 1024) {
+            /* SPEC: every aligned power-of-two block of a pixel's samples
+             * is stratified / a net, on the floats. */
+            unsigned mm = log2u((uint64_t)m->spp);
+            if (kind == 1)
+                check_blocks((const float *)out, NULL, 1, mm, 0, "pixel_1d");
+            else
+                check_blocks(&((const zt_float2 *)out)->x, &((const zt_float2 *)out)->y, 2, mm,
+                             0, "pixel_2d");
+            w->work += (uint64_t)m->spp * (mm + 1u) * (mm + 1u);
+        }
+        drop_bulk(m);
+        m->bulk = out;
+        m->bulk_kind = kind;
+        m->bulk_dim = d;
+        out = NULL;
+    }
+    free(out);
+    free(outb);
+}
+
+static void op_clone(world *w, reader *r)
+{
+    model *m = &w->m;
+    uint64_t seed = (uint64_t)gi64(r);
+    uint8_t how = u8(r);
+    zt_sampler *ca = NULL, *cb = NULL, *keep = (zt_sampler *)(void *)&ca;
+    zt_status st;
+    if (how & 1u) { /* out NULL */
+        st = zt_sampler_clone(w->a, seed, NULL);
+        check_status(st, BIT(ZT_ERR_INVALID_ARGUMENT), "clone(out NULL)");
+        return; /* const: last_error unchanged */
+    }
+    if (how & 2u) {
+        zt_sampler *out = keep;
+        st = zt_sampler_clone(NULL, seed, &out);
+        check_status(st, BIT(ZT_ERR_INVALID_ARGUMENT), "clone(NULL)");
+        ENSURE(out == keep, "failed clone leaves *out", 0, 0);
+        return;
+    }
+    st = zt_sampler_clone(w->a, seed, &ca);
+    check_status(st, BIT(ZT_OK), "clone");
+    ENSURE(zt_sampler_clone(w->b, seed, &cb) == ZT_OK, "twin clone", 0, 0);
+    if (how & 4u) {
+        /* The original keeps working and gives what its twin gives. */
+        zt_sampler_destroy(ca);
+        zt_sampler_destroy(cb);
+        return;
+    }
+    release_held(w);
+    zt_sampler_destroy(w->a);
+    zt_sampler_destroy(w->b);
+    w->a = ca;
+    w->b = cb;
+    if (m->mode == ZT_MODE_PIXEL)
+        m->seed = seed;
+    m->last = -1;
+    ENSURE(zt_samples_per_pixel(ca) == m->spp, "clone keeps spp", zt_samples_per_pixel(ca), m->spp);
+    /* The pixel_* record was the original's: a PIXEL clone with another
+     * seed gives other values; PBRT3 copies the tables. */
+    if (m->mode == ZT_MODE_PIXEL)
+        drop_bulk(m);
+}
+
+static void op_null(reader *r)
+{
+    float f[4];
+    zt_float2 q[4], p;
+    int32_t n = gi32(r);
+    switch (u8(r) % 12u) {
+    case 0: check_status(zt_request_1d_array(NULL, n), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL req"); break;
+    case 1: check_status(zt_request_2d_array(NULL, n), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL req"); break;
+    case 2: check_status(zt_start_pixel(NULL, n, n), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL start"); break;
+    case 3: ENSURE(zt_start_next_sample(NULL) == 0, "NULL next", 0, 0); break;
+    case 4: ENSURE(zt_set_sample_number(NULL, n) == 0, "NULL set", 0, 0); break;
+    case 5: ENSURE(zt_get_1d(NULL) == 0.0f, "NULL get", 0, 0); break;
+    case 6:
+        p = zt_get_2d(NULL);
+        ENSURE(p.x == 0.0f && p.y == 0.0f, "NULL get_2d", 0, 0);
+        break;
+    case 7: ENSURE(zt_get_1d_array(NULL, n) == NULL, "NULL array", 0, 0); break;
+    case 8: ENSURE(zt_get_2d_array(NULL, n) == NULL, "NULL array", 0, 0); break;
+    case 9: check_status(zt_pixel_1d(NULL, n, f), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL pixel_1d"); break;
+    case 10: check_status(zt_pixel_2d(NULL, n, q), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL pixel_2d"); break;
+    default:
+        check_status(zt_sampler_last_error(NULL), BIT(ZT_ERR_INVALID_ARGUMENT), "NULL last_error");
+        ENSURE(zt_samples_per_pixel(NULL) == -1, "NULL spp", 0, 0);
+        zt_sampler_destroy(NULL);
+        zt_options_init(NULL);
+        break;
+    }
+}
+
+static float pbrt_float(uint32_t v)
+{
+    float f = (float)v * 0x1p-32f;
+    return f < 0x1.fffffep-1f ? f : 0x1.fffffep-1f;
+}
+
+static void op_stateless(world *w, reader *r)
+{
+    uint8_t how = u8(r);
+    uint32_t n = (uint32_t)u8(r) | (uint32_t)(u8(r) & 0x0fu) << 8; /* < 4096 */
+    uint32_t sx = (uint32_t)gi32(r), sy = (uint32_t)gi32(r), i;
+    uint64_t seed = (uint64_t)gi64(r);
+    int null_out = (how & 0x10u) != 0;
+    unsigned want = null_out && n ? BIT(ZT_ERR_INVALID_ARGUMENT) : BIT(ZT_OK);
+    float *f = (float *)calloc(2 * (size_t)n + 1u, sizeof(float));
+    uint32_t *u = (uint32_t *)calloc(2 * (size_t)n + 1u, sizeof(uint32_t));
+    if (!f || !u) {
+        free(f);
+        free(u);
+        return;
+    }
+    w->work += n;
+    switch (how % 3u) {
+    case 0:
+        check_status(zt_van_der_corput(n, sx, null_out ? NULL : f), want, "van_der_corput");
+        check_status(zt_van_der_corput_u32(n, sx, null_out ? NULL : u), want, "vdc_u32");
+        if (null_out)
+            break;
+        for (i = 0; i < n; ++i) {
+            check_float(f[i], 0);
+            ENSURE(float_eq(f[i], pbrt_float(u[i])), "vdc float = pbrt conversion of u32", i, u[i]);
+        }
+        break;
+    case 1:
+        check_status(zt_sobol02(n, sx, sy, null_out ? NULL : (zt_float2 *)(void *)f), want, "sobol02");
+        check_status(zt_sobol02_u32(n, sx, sy, null_out ? NULL : u), want, "sobol02_u32");
+        if (null_out)
+            break;
+        for (i = 0; i < 2 * n; ++i) {
+            check_float(f[i], 0);
+            ENSURE(float_eq(f[i], pbrt_float(u[i])), "sobol float = pbrt conversion of u32", i, u[i]);
+        }
+        break;
+    default:
+        check_status(zt_sobol02_owen(n, seed, null_out ? NULL : (zt_float2 *)(void *)f), want,
+                     "sobol02_owen");
+        if (null_out)
+            break;
+        for (i = 0; i < 2 * n; ++i)
+            check_float(f[i], 1);
+        if (n) {
+            unsigned mm = log2u(n); /* the largest power-of-two prefix */
+            if (mm <= 8u) {
+                check_blocks(f, f + 1, 2, mm, 0, "sobol02_owen");
+                w->work += (uint64_t)n * 64u;
+            }
+        }
+        break;
+    }
+    free(f);
+    free(u);
+}
+
+static void op_query(world *w, reader *r)
+{
+    int32_t n = gi32(r);
+    int32_t rc = zt_round_count(w->a, n), want;
+    zt_status any = to_i32(u32(r));
+    const char *s = zt_status_string(any);
+    ENSURE(s != NULL && s[0] != '\0', "status_string never NULL", any, 0);
+    if (n == 0)
+        want = 0;
+    else if (n < 0 || n > (1 << 30))
+        want = -1;
+    else
+        for (want = 1; want < n; want <<= 1)
+            ;
+    ENSURE(rc == want, "round_count", rc, want);
+    ENSURE(zt_samples_per_pixel(w->a) == w->m.spp, "samples_per_pixel", zt_samples_per_pixel(w->a),
+           w->m.spp);
+}
+
+/* A whole pixel the way a renderer walks it: every sample, a few gets and
+ * every array with its right size. */
+static void op_walk(world *w, reader *r)
+{
+    model *m = &w->m;
+    uint8_t g1 = u8(r) % 6u, g2 = u8(r) % 6u;
+    int64_t s;
+    int32_t j;
+    if (!m->started || m->spp > 256)
+        return;
+    if (w->work + (uint64_t)m->spp * (g1 + g2 + 8u) > BUDGET)
+        return;
+    for (s = 0; s < m->spp + 1; ++s) {
+        for (j = 0; j < g1; ++j)
+            op_get(w, 0, 1);
+        for (j = 0; j < g2; ++j)
+            op_get(w, 0, 2);
+        while (m->cursor[0] < m->n_arr[0] && m->arr[0][m->cursor[0]] <= 64 && m->index < m->spp) {
+            uint8_t right[1] = {1};
+            reader rr = {right, 1};
+            op_get_array(w, &rr, 1);
+        }
+        while (m->cursor[1] < m->n_arr[1] && m->arr[1][m->cursor[1]] <= 64 && m->index < m->spp) {
+            uint8_t right[1] = {1};
+            reader rr = {right, 1};
+            op_get_array(w, &rr, 2);
+        }
+        op_next(w);
+        check_last(w, "walk");
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    reader r;
+    world w;
+    int ops = 0;
+    memset(&w, 0, sizeof w);
+    r.p = data;
+    r.n = size;
+    op_create(&w, &r);
+    while (r.n > 0 && ops++ < 512 && w.work < BUDGET) {
+        uint8_t op = u8(&r);
+        const char *name = "op";
+        if (!w.a && op % 20u < 16u) {
+            /* No handle: the same calls on NULL. */
+            op_null(&r);
+            continue;
+        }
+        switch (op % 20u) {
+        case 0: op_request(&w, &r, 1); name = "request_1d"; break;
+        case 1: op_request(&w, &r, 2); name = "request_2d"; break;
+        case 2: op_start_pixel(&w, &r); name = "start_pixel"; break;
+        case 3: op_next(&w); name = "next"; break;
+        case 4: op_set(&w, &r); name = "set_sample_number"; break;
+        case 5: case 6: op_get(&w, (u8(&r) & 7u) == 0, 1); name = "get_1d"; break;
+        case 7: case 8: op_get(&w, (u8(&r) & 7u) == 0, 2); name = "get_2d"; break;
+        case 9: op_get_array(&w, &r, 1); name = "get_1d_array"; break;
+        case 10: op_get_array(&w, &r, 2); name = "get_2d_array"; break;
+        case 11: op_bulk(&w, &r, 1); name = "pixel_1d"; break;
+        case 12: op_bulk(&w, &r, 2); name = "pixel_2d"; break;
+        case 13: op_clone(&w, &r); name = "clone"; break;
+        case 14: op_query(&w, &r); name = "query"; break;
+        case 15: op_walk(&w, &r); name = "walk"; break;
+        case 16: op_create(&w, &r); name = "destroy+create"; break;
+        case 17: op_null(&r); name = "null"; break;
+        case 18: op_stateless(&w, &r); name = "stateless"; break;
+        default: op_create(&w, &r); name = "destroy+create"; break;
+        }
+        check_last(&w, name);
+    }
+    drop_pair(&w);
+    return 0;
+}
