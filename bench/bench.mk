@@ -1,0 +1,44 @@
+# bench/bench.mk - the speed-against-error benchmark (included by the top
+# Makefile).
+#
+#   make bench          every benchmark; writes bench/out/report.md,
+#                       bench/out/*.csv, bench/out/error-vs-time.png and
+#                       prints the report's tables (a few minutes)
+#   make bench-quick    the same at small sizes into $(B)/bench/quick (CI:
+#                       keeps it from rotting; no timing asserted)
+#   make bench-publish  make bench, then copy the report and the plot to
+#                       bench/report.md and bench/error-vs-time.png
+#
+# The benchmark and its plain baselines are compiled at $(BENCH_OPT); the
+# library is the one `make` builds, linked statically.
+
+BENCH_OPT  ?= -O3
+BENCH_PY   ?= python3
+BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/error.c \
+              tools/scene.c tools/render.c
+BENCH_HDR  := bench/bench.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
+BENCH_BIN  := $(B)/bench/zt-bench
+BENCH_TESTS := $(B)/bench/test_bench_integrands $(B)/bench/test_bench_fit
+BENCH_FLAGS = $(ZT_CFLAGS) $(BENCH_OPT)
+BENCH_ARGS  = --bin $(BENCH_BIN) --lib $(B)/libzerotwo.so --cc "$(CC)" \
+              --cflags "$(BENCH_FLAGS)" --build make
+
+$(BENCH_BIN): $(BENCH_SRC) $(BENCH_HDR) $(STATIC) | $(B)/bench
+	$(CC) $(BENCH_FLAGS) -Ibench -Itools $(BENCH_SRC) -o $@ $(STATIC) -lm $(ZT_LDFLAGS)
+
+$(B)/bench/test_bench_%: bench/tests/test_bench_%.c bench/common.c bench/fit.c bench/bench.h | $(B)/bench
+	$(CC) $(ZT_CFLAGS) -Ibench $< bench/common.c bench/fit.c -o $@ -lm $(ZT_LDFLAGS)
+
+ALL_TARGETS += $(BENCH_BIN)
+CHECK_DEPS  += $(BENCH_TESTS)
+CHECK_TESTS += $(BENCH_TESTS)
+
+.PHONY: bench bench-quick bench-publish
+bench: $(BENCH_BIN) $(B)/libzerotwo.so
+	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out
+
+bench-quick: $(BENCH_BIN) $(B)/libzerotwo.so
+	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out $(B)/bench/quick --quick
+
+bench-publish: $(BENCH_BIN) $(B)/libzerotwo.so
+	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out --publish

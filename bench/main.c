@@ -1,0 +1,72 @@
+/* main.c - zt-bench: the speed section and the error study.
+ *
+ *   zt-bench [--quick] [--only speed|error] OUTDIR
+ *
+ * writes OUTDIR/speed.csv, OUTDIR/error.csv and OUTDIR/slopes.csv; the
+ * report (bench/report.py) turns them into report.md and the plot. */
+#include <stdio.h>
+#include <string.h>
+
+#include "bench.h"
+
+static FILE *open_in(const char *dir, const char *name)
+{
+    char path[4096];
+    FILE *f;
+    if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, name) >= sizeof path)
+        return NULL;
+    f = fopen(path, "w");
+    if (!f)
+        fprintf(stderr, "zt-bench: cannot write %s\n", path);
+    return f;
+}
+
+int main(int argc, char **argv)
+{
+    bench_config cfg;
+    const char *dir = NULL, *only = NULL;
+    FILE *speed, *error, *slopes;
+    int i, fail = 0;
+
+    memset(&cfg, 0, sizeof cfg);
+    for (i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--quick"))
+            cfg.quick = 1;
+        else if (!strcmp(argv[i], "--only") && i + 1 < argc)
+            only = argv[++i];
+        else if (argv[i][0] != '-' && !dir)
+            dir = argv[i];
+        else {
+            fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error] OUTDIR\n");
+            return 2;
+        }
+    }
+    if (!dir) {
+        fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error] OUTDIR\n");
+        return 2;
+    }
+    cfg.speed_reps = cfg.quick ? 5 : 31;
+    cfg.reps = cfg.quick ? 16 : 256;
+    cfg.max_log2 = cfg.quick ? 10 : 14;
+    cfg.scene_reps = cfg.quick ? 2 : 16;
+    cfg.scene_max_log2 = cfg.quick ? 4 : 10;
+    cfg.scene_w = cfg.quick ? 16 : 32;
+    cfg.scene_h = cfg.quick ? 12 : 24;
+
+    if (!only || !strcmp(only, "speed")) {
+        if (!(speed = open_in(dir, "speed.csv")))
+            return 1;
+        fail |= bench_speed(&cfg, speed);
+        fclose(speed);
+    }
+    if (!only || !strcmp(only, "error")) {
+        if (!(error = open_in(dir, "error.csv")) || !(slopes = open_in(dir, "slopes.csv")))
+            return 1;
+        fail |= bench_error(&cfg, error, slopes);
+        fclose(error);
+        fclose(slopes);
+    }
+    /* The sink keeps every timed result alive; print it so it is used. */
+    fprintf(stderr, "zt-bench: checksum %.6g\n", (double)bench_sink);
+    return fail;
+}

@@ -1,0 +1,29 @@
+# bench/meson.build - the speed-against-error benchmark; the same as
+# bench/bench.mk.  `meson compile -C build bench` (or `ninja -C build
+# bench`) runs it and writes bench/out/; `bench-quick` the small variant
+# into the build dir.  The benchmark and its baselines at -O3.
+bench_inc = include_directories('.', '../tools')
+bench_exe = executable('zt-bench',
+  files('main.c', 'common.c', 'fit.c', 'speed.c', 'error.c',
+        '../tools/scene.c', '../tools/render.c'),
+  include_directories : bench_inc,
+  dependencies : zerotwo_static_dep,
+  override_options : ['optimization=3'])
+
+foreach t : ['test_bench_integrands', 'test_bench_fit']
+  exe = executable(t, files('tests/' + t + '.c', 'common.c', 'fit.c'),
+    include_directories : bench_inc,
+    dependencies : libm)
+  test(t, exe)
+endforeach
+
+bench_py = find_program('python3')
+bench_flags = '-std=c99 -ffp-contract=off -O3 -g (meson optimization=3, ' + \
+  'warning_level=3, werror) ' + ' '.join(get_option('c_args'))
+bench_args = [files('report.py'), '--bin', bench_exe,
+  '--lib', zerotwo.get_shared_lib(), '--cc', ' '.join(cc.cmd_array()),
+  '--cflags', bench_flags, '--build', 'meson']
+run_target('bench', command : [bench_py] + bench_args +
+  ['--out', meson.project_source_root() / 'bench' / 'out'])
+run_target('bench-quick', command : [bench_py] + bench_args +
+  ['--out', meson.project_build_root() / 'bench-quick', '--quick'])
