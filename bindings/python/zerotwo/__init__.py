@@ -366,8 +366,10 @@ class Sampler:
         """The next requested 1D array of the current sample: (n,)."""
         h = self._h("get_1d_array")
         n = _int32(n, "n", "Sampler.get_1d_array")
-        buf = _target(out, n, (n,), "Sampler.get_1d_array")
+        if out is not None:  # checked first: a bad `out` consumes nothing
+            _target(out, n, (n,), "Sampler.get_1d_array")
         ptr = _lib.zt_get_1d_array(h, n)
+        buf = out if out is not None else _new(n, (n,))
         if n:
             _ct.memmove(_capi.buffer_address(buf, None), ptr, 4 * n)
         return buf
@@ -376,8 +378,10 @@ class Sampler:
         """The next requested 2D array of the current sample: (n, 2)."""
         h = self._h("get_2d_array")
         n = _int32(n, "n", "Sampler.get_2d_array")
-        buf = _target(out, 2 * n, (n, 2), "Sampler.get_2d_array")
+        if out is not None:  # checked first: a bad `out` consumes nothing
+            _target(out, 2 * n, (n, 2), "Sampler.get_2d_array")
         ptr = _lib.zt_get_2d_array(h, n)
+        buf = out if out is not None else _new(2 * n, (n, 2))
         if n:
             _ct.memmove(_capi.buffer_address(buf, None), ptr, 8 * n)
         return buf
