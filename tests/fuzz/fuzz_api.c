@@ -179,7 +179,6 @@ typedef struct world {
     uint64_t work;
     held held[MAX_HELD];
     int n_held;
-    int log_calls;
 } world;
 
 static int float_eq(float a, float b)
@@ -318,10 +317,15 @@ static void drop_pair(world *w)
     w->a = w->b = NULL;
 }
 
+/* Warnings of the current create.  log_user is &log_calls, or NULL when
+ * struct_size does not cover it (then the library passes its default). */
+static int log_calls;
+
 static void count_log(void *user, const char *message)
 {
+    ENSURE(user == NULL || user == &log_calls, "log gets log_user", 0, 0);
     ENSURE(message != NULL && strlen(message) > 0, "log message non-empty", 0, 0);
-    ++*(int *)user;
+    ++log_calls;
 }
 
 /* The effective options of a caller's struct, and the statuses SPEC.md
@@ -437,7 +441,7 @@ static void op_create(world *w, reader *r)
             o.seed = (uint64_t)gi64(r);
         if (present & 128u) {
             o.log = count_log;
-            o.log_user = &w->log_calls;
+            o.log_user = &log_calls;
         }
         if (present & 256u) {
             uint8_t c = u8(r);
@@ -481,16 +485,16 @@ static void op_create(world *w, reader *r)
             buf = exact;
         }
     }
-    w->log_calls = 0;
+    log_calls = 0;
     st = zt_sampler_create((const zt_options *)(void *)buf, &a);
     check_status(st, want, "create");
     ENSURE((st == ZT_OK) == (a != NULL), "*out set only on success", st, 0);
     if (st == ZT_OK) {
         int log_seen = o.log && offsetof(zt_options, log) + sizeof o.log <= size;
-        ENSURE(w->log_calls == (rounds && log_seen ? 1 : 0), "one warning when spp rounded",
-               w->log_calls, rounds);
+        ENSURE(log_calls == (rounds && log_seen ? 1 : 0), "one warning when spp rounded",
+               log_calls, rounds);
         ENSURE(zt_samples_per_pixel(a) == m.spp, "spp after rounding", zt_samples_per_pixel(a), m.spp);
-        w->log_calls = 0;
+        log_calls = 0;
         st = zt_sampler_create((const zt_options *)(void *)buf, &b);
         ENSURE(st == ZT_OK && b, "twin create", st, 0);
         (void)logs_b;
@@ -499,7 +503,7 @@ static void op_create(world *w, reader *r)
         w->m = m;
         w->work += m.mode == ZT_MODE_PBRT3 ? m.pixel_cost : 0;
     } else {
-        ENSURE(w->log_calls <= 1, "at most one warning", w->log_calls, 0);
+        ENSURE(log_calls <= 1, "at most one warning", log_calls, 0);
     }
     free(buf);
 }
