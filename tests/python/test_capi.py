@@ -214,3 +214,12 @@ def test_sampler_del_is_quiet_at_interpreter_shutdown():
     rc, out, err = run_python(code, env={"PYTHONPATH": BINDINGS})
     assert rc == 0 and out.strip() == "ok", err
     assert err == ""
+
+
+def test_the_package_under_test():
+    here = os.path.realpath(os.path.dirname(zerotwo.__file__))
+    src = os.path.realpath(os.path.join(BINDINGS, "zerotwo"))
+    if os.environ.get("ZEROTWO_TEST_INSTALLED") == "1":
+        assert here != src, "ZEROTWO_TEST_INSTALLED=1 but the source tree's package was imported"
+    else:
+        assert here == src

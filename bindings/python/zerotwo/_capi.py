@@ -177,6 +177,22 @@ def candidates():
     return out
 
 
+def _mapped_path(handle, name):
+    """The file the loader picked for `name` (Linux: /proc/self/maps
+    holds the mapping of zt_version's address), else `name` itself."""
+    addr = ctypes.cast(handle.zt_version, ctypes.c_void_p).value
+    try:
+        with open("/proc/self/maps") as f:
+            for line in f:
+                parts = line.split(None, 5)
+                lo, hi = (int(x, 16) for x in parts[0].split("-"))
+                if lo <= addr < hi and len(parts) == 6:
+                    return parts[5].strip()
+    except (OSError, ValueError):
+        pass
+    return name
+
+
 def _load():
     tried = []
     for label, path in candidates():
@@ -196,7 +212,7 @@ def _load():
         if handle.zt_version() // 10000 != 1:
             tried.append("%s: %s (version %d, need 1.x)" % (label, path, handle.zt_version()))
             continue
-        return handle, (path if os.sep in path else getattr(handle, "_name", path))
+        return handle, (os.path.abspath(path) if os.sep in path else _mapped_path(handle, path))
     raise ImportError(
         "zerotwo: cannot load libzerotwo (%s). Tried, in order:\n  %s\n"
         "Set %s to the library file (e.g. build-make/%s) or its directory, "
