@@ -8,8 +8,10 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* Seconds on a monotonic clock. */
+/* Seconds of this thread's CPU time (a monotonic clock where there is no
+ * thread CPU clock); bench_clock_name says which. */
 double bench_now(void);
+const char *bench_clock_name(void);
 
 /* Values that must be computed are added here; main prints it. */
 extern volatile double bench_sink;

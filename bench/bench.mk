@@ -21,7 +21,8 @@ BENCH_BIN  := $(B)/bench/zt-bench
 BENCH_TESTS := $(B)/bench/test_bench_integrands $(B)/bench/test_bench_fit
 BENCH_FLAGS = $(ZT_CFLAGS) $(BENCH_OPT)
 BENCH_ARGS  = --bin $(BENCH_BIN) --lib $(B)/libzerotwo.so --cc "$(CC)" \
-              --cflags "$(BENCH_FLAGS)" --build make
+              --cflags "$(BENCH_FLAGS)" --build make \
+              --libflags "$(ZT_CFLAGS) -fPIC -fvisibility=hidden"
 
 $(BENCH_BIN): $(BENCH_SRC) $(BENCH_HDR) $(STATIC) | $(B)/bench
 	$(CC) $(BENCH_FLAGS) -Ibench -Itools $(BENCH_SRC) -o $@ $(STATIC) -lm $(ZT_LDFLAGS)

@@ -3,16 +3,36 @@
 #include <math.h>
 #include <stdlib.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "bench.h"
 
 volatile double bench_sink;
 
+/* The thread's CPU time: the time other processes take on a busy
+ * machine (the benchmark shares its cores) does not count, while every
+ * cycle this thread spends does.  On an idle machine it equals the wall
+ * clock for this single-threaded work.  The monotonic clock where the
+ * system has no thread CPU clock. */
 double bench_now(void)
 {
     struct timespec t;
+#if defined(_POSIX_THREAD_CPUTIME) && _POSIX_THREAD_CPUTIME >= 0
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0)
+        return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+#endif
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+const char *bench_clock_name(void)
+{
+#if defined(_POSIX_THREAD_CPUTIME) && _POSIX_THREAD_CPUTIME >= 0
+    struct timespec t;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0)
+        return "thread CPU time (CLOCK_THREAD_CPUTIME_ID)";
+#endif
+    return "wall clock (CLOCK_MONOTONIC)";
 }
 
 static int cmp_double(const void *a, const void *b)

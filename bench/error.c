@@ -29,8 +29,12 @@ static const char *const integrand_name[3] = {"gauss", "disk", "scene"};
 typedef double (*integrand_fn)(double, double);
 
 /* PBRT3 clones are made in chunks outside the timed region (each holds
- * spp * 12 floats). */
-#define CHUNK 16
+ * spp * 12 floats): large chunks at small N keep the clock reads few. */
+#define CHUNK 256
+static int chunk_of(uint32_t n)
+{
+    return n <= 1024 ? CHUNK : 16;
+}
 
 /* Estimates of randomisations r0 .. r0+count-1 into est; returns the time
  * spent generating points and evaluating f (setup excluded). */
@@ -56,8 +60,9 @@ static double run_block(int kind, integrand_fn f, uint32_t n, int r0, int count,
     } else if (kind == S_PBRT3) {
         zt_sampler *c[CHUNK];
         int base;
-        for (base = 0; base < count; base += CHUNK) {
-            int m = count - base < CHUNK ? count - base : CHUNK, j;
+        int chunk = chunk_of(n);
+        for (base = 0; base < count; base += chunk) {
+            int m = count - base < chunk ? count - base : chunk, j;
             double t0;
             for (j = 0; j < m; ++j)
                 if (zt_sampler_clone(proto, (uint64_t)(r0 + base + j), &c[j]) != ZT_OK)

@@ -45,14 +45,24 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error] OUTDIR\n");
         return 2;
     }
-    cfg.speed_reps = cfg.quick ? 5 : 31;
+    cfg.speed_reps = cfg.quick ? 5 : 101;
     cfg.reps = cfg.quick ? 16 : 256;
     cfg.max_log2 = cfg.quick ? 10 : 14;
     cfg.scene_reps = cfg.quick ? 2 : 16;
-    cfg.scene_max_log2 = cfg.quick ? 4 : 10;
+    cfg.scene_max_log2 = cfg.quick ? 4 : 12;
     cfg.scene_w = cfg.quick ? 16 : 32;
     cfg.scene_h = cfg.quick ? 12 : 24;
 
+    {
+        FILE *meta = open_in(dir, "meta.txt");
+        if (!meta)
+            return 1;
+        fprintf(meta, "clock=%s\nspeed_reps=%d\nreps=%d\nmax_n=%d\n"
+                      "scene=%dx%d pixels, %d randomisations, spp up to %d, 1 light sample\n",
+                bench_clock_name(), cfg.speed_reps, cfg.reps, 1 << cfg.max_log2,
+                cfg.scene_w, cfg.scene_h, cfg.scene_reps, 1 << cfg.scene_max_log2);
+        fclose(meta);
+    }
     if (!only || !strcmp(only, "speed")) {
         if (!(speed = open_in(dir, "speed.csv")))
             return 1;
@@ -67,6 +77,7 @@ int main(int argc, char **argv)
         fclose(slopes);
     }
     /* The sink keeps every timed result alive; print it so it is used. */
-    fprintf(stderr, "zt-bench: checksum %.6g\n", (double)bench_sink);
+    fprintf(stderr, "zt-bench: checksum %.6g; clock: %s\n", (double)bench_sink,
+            bench_clock_name());
     return fail;
 }

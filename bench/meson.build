@@ -22,7 +22,9 @@ bench_flags = '-std=c99 -ffp-contract=off -O3 -g (meson optimization=3, ' + \
   'warning_level=3, werror) ' + ' '.join(get_option('c_args'))
 bench_args = [files('report.py'), '--bin', bench_exe,
   '--lib', zerotwo.get_shared_lib(), '--cc', ' '.join(cc.cmd_array()),
-  '--cflags', bench_flags, '--build', 'meson']
+  '--cflags', bench_flags, '--build', 'meson',
+  '--libflags', '-std=c99 -ffp-contract=off, optimization=' + get_option('optimization') +
+  ', debug=' + get_option('debug').to_string() + ', b_ndebug=' + get_option('b_ndebug')]
 run_target('bench', command : [bench_py] + bench_args +
   ['--out', meson.project_source_root() / 'bench' / 'out'])
 run_target('bench-quick', command : [bench_py] + bench_args +

@@ -196,6 +196,7 @@ def main():
     ap.add_argument("--cc", default="cc")
     ap.add_argument("--cflags", default="")
     ap.add_argument("--build", default="make")
+    ap.add_argument("--libflags", default="")
     ap.add_argument("--publish", action="store_true")
     a = ap.parse_args()
 
@@ -230,6 +231,11 @@ def main():
         py_note = "bench/bench_python.py is not there: no Python rows."
     t_all = time.time() - t0
 
+    meta = {}
+    with open(os.path.join(a.out, "meta.txt")) as f:
+        for line in f:
+            k, _, v = line.strip().partition("=")
+            meta[k] = v
     err = read_csv(os.path.join(a.out, "error.csv"))
     slopes = read_csv(os.path.join(a.out, "slopes.csv"))
     speed = read_csv(os.path.join(a.out, "speed.csv"))
@@ -250,11 +256,15 @@ def main():
         "- date: %s" % stamp,
         "- machine: %s, %d cores (%s)" % (model, cores, platform.platform()),
         "- compiler: %s (`%s`)" % (compiler, a.cc),
-        "- flags: `%s` (the benchmark and its plain baselines; libzerotwo as built by %s, linked statically)"
-        % (a.cflags, a.build),
+        "- flags: benchmark and its plain baselines `%s`; libzerotwo as %s builds it, "
+        "linked statically: `%s`" % (a.cflags, a.build, a.libflags or "?"),
         "- git commit: %s" % git_commit(),
         "- command: `%s`; run time %.0f s (C benchmarks %.0f s)"
         % (" ".join(cmd), t_all, t_c),
+        "- clock: %s; speed: %s repetitions per measurement; (a), (b): %s "
+        "randomisations, N up to %s; (c): %s"
+        % (meta.get("clock"), meta.get("speed_reps"), meta.get("reps"),
+           meta.get("max_n"), meta.get("scene")),
     ])
     speed_text = "\n\n".join(filter(None, [
         "## Speed (medians over repeated runs, each ratio measured in the same run)",

@@ -169,15 +169,20 @@ static int start_pixel_case(const bench_config *cfg, FILE *csv, const char *name
     m.units = pixels;
     m.target = 0.8;
     for (r = 0; r < cfg->speed_reps; ++r) {
-        double t0 = bench_now(), t1, t2;
-        for (i = 0; i < pixels; ++i)
-            zt_start_pixel(s, i, 0);
-        t1 = bench_now();
-        for (i = 0; i < pixels; ++i)
-            plain_start_pixel(&o.p);
-        t2 = bench_now();
-        m.zt[r] = t1 - t0;
-        m.base[r] = t2 - t1;
+        int side;
+        /* Odd repetitions time the baseline first. */
+        for (side = 0; side < 2; ++side) {
+            double t0 = bench_now();
+            if ((side ^ (r & 1)) == 0) {
+                for (i = 0; i < pixels; ++i)
+                    zt_start_pixel(s, i, 0);
+                m.zt[r] = bench_now() - t0;
+            } else {
+                for (i = 0; i < pixels; ++i)
+                    plain_start_pixel(&o.p);
+                m.base[r] = bench_now() - t0;
+            }
+        }
         bench_sink += o.p.s2d[r % (2 * spp)] + o.p.s1d[r % spp];
         if (n2)
             bench_sink += o.p.a2d[n2 - 1][r % (2 * spp * size2)];
@@ -208,13 +213,17 @@ static int fill_case(const bench_config *cfg, FILE *csv)
     m.units = n;
     m.target = 0.6;
     for (r = 0; r < cfg->speed_reps; ++r) {
-        double t0 = bench_now(), t1, t2;
-        zt_sobol02(n, (uint32_t)r * 0x9e3779b9u, (uint32_t)r * 0x85ebca6bu, pts);
-        t1 = bench_now();
-        pcg32_fill_floats(&rng, f, (size_t)2 * n);
-        t2 = bench_now();
-        m.zt[r] = t1 - t0;
-        m.base[r] = t2 - t1;
+        int side;
+        for (side = 0; side < 2; ++side) {
+            double t0 = bench_now();
+            if ((side ^ (r & 1)) == 0) {
+                zt_sobol02(n, (uint32_t)r * 0x9e3779b9u, (uint32_t)r * 0x85ebca6bu, pts);
+                m.zt[r] = bench_now() - t0;
+            } else {
+                pcg32_fill_floats(&rng, f, (size_t)2 * n);
+                m.base[r] = bench_now() - t0;
+            }
+        }
         bench_sink += pts[(uint32_t)r * 7919u % n].x + f[(uint32_t)r * 7919u % n];
     }
     write_row(csv, &m, cfg->speed_reps);
@@ -276,7 +285,7 @@ static double plain_pixel_loop(plain_owned *o, int pixels)
 
 static int pixel_loop_cases(const bench_config *cfg, FILE *csv)
 {
-    int pixels = cfg->quick ? 64 : 1024, r, i, d;
+    int pixels = cfg->quick ? 64 : 256, r, i, d;
     zt_sampler *s = make_sampler(ZT_MODE_PIXEL, LOOP_SPP, 0, 0, 0);
     zt_float2 *buf = (zt_float2 *)malloc((size_t)LOOP_SPP * LOOP_DIMS * sizeof *buf);
     float *fb = (float *)malloc((size_t)2 * LOOP_SPP * LOOP_DIMS * sizeof *fb);
@@ -303,30 +312,39 @@ static int pixel_loop_cases(const bench_config *cfg, FILE *csv)
     p.target = 2.0;
     v.target = 0.0;
     for (r = 0; r < n; ++r) {
-        double t0, t1, t2, t3, t4, t5;
-        t0 = bench_now();
-        bench_sink += get_2d_loop(s, pixels);
-        t1 = bench_now();
-        bench_sink += pcg32_loop(&rng, pixels);
-        t2 = bench_now();
-        for (i = 0; i < pixels; ++i) {
-            zt_start_pixel(s, i & 255, i >> 8);
-            for (d = 0; d < LOOP_DIMS; ++d)
-                zt_pixel_2d(s, d, buf + (size_t)d * LOOP_SPP);
+        int side;
+        /* Each pair back to back, odd repetitions baseline first. */
+        for (side = 0; side < 2; ++side) {
+            double t0 = bench_now();
+            if ((side ^ (r & 1)) == 0) {
+                bench_sink += get_2d_loop(s, pixels);
+                g.zt[r] = v.zt[r] = bench_now() - t0;
+            } else {
+                bench_sink += pcg32_loop(&rng, pixels);
+                g.base[r] = bench_now() - t0;
+            }
         }
-        t3 = bench_now();
-        for (i = 0; i < pixels; ++i)
-            pcg32_fill_floats(&rng, fb, (size_t)2 * LOOP_SPP * LOOP_DIMS);
-        t4 = bench_now();
-        bench_sink += plain_pixel_loop(&o, pixels);
-        t5 = bench_now();
+        for (side = 0; side < 2; ++side) {
+            double t0 = bench_now();
+            if ((side ^ (r & 1)) == 0) {
+                for (i = 0; i < pixels; ++i) {
+                    zt_start_pixel(s, i & 255, i >> 8);
+                    for (d = 0; d < LOOP_DIMS; ++d)
+                        zt_pixel_2d(s, d, buf + (size_t)d * LOOP_SPP);
+                }
+                p.zt[r] = bench_now() - t0;
+            } else {
+                for (i = 0; i < pixels; ++i)
+                    pcg32_fill_floats(&rng, fb, (size_t)2 * LOOP_SPP * LOOP_DIMS);
+                p.base[r] = bench_now() - t0;
+            }
+        }
+        {
+            double t0 = bench_now();
+            bench_sink += plain_pixel_loop(&o, pixels);
+            v.base[r] = bench_now() - t0;
+        }
         bench_sink += buf[r % (LOOP_SPP * LOOP_DIMS)].y + fb[r % LOOP_SPP];
-        g.zt[r] = t1 - t0;
-        g.base[r] = t2 - t1;
-        p.zt[r] = t3 - t2;
-        p.base[r] = t4 - t3;
-        v.zt[r] = g.zt[r];
-        v.base[r] = t5 - t4;
     }
     write_row(csv, &g, n);
     write_row(csv, &p, n);
@@ -347,9 +365,9 @@ int bench_speed(const bench_config *cfg, FILE *csv)
                  "ratio_min,ratio_max,unit,zerotwo_ns_per_unit,baseline_ns_per_unit,target\n");
     fail |= fill_case(cfg, csv);
     fail |= start_pixel_case(cfg, csv, "start_pixel_spp16_5dims", 16, 5, 0, 0,
-                             cfg->quick ? 256 : 8192);
+                             cfg->quick ? 256 : 1024);
     fail |= start_pixel_case(cfg, csv, "start_pixel_spp1024_2x64", 1024, 4, 2, 64,
-                             cfg->quick ? 1 : 8);
+                             1);
     fail |= pixel_loop_cases(cfg, csv);
     return fail;
 }
