@@ -113,16 +113,23 @@ def _new(count, shape, fmt="f"):
     return _array.array(fmt, bytes(4 * count))
 
 
+_VOIDP_NULL = _ct.c_void_p(None)
+
+
 def _target(out, count, shape, where, fmt="f"):
-    """The buffer a bulk call fills: a new one, or `out` once checked (a
-    float32 buffer of `count` values shaped `shape` or flat)."""
+    """The buffer a bulk call fills and its address (a c_void_p): a new
+    buffer, or `out` once checked (a writable C-contiguous buffer of
+    `count` 4-byte values of kind `fmt`, shaped `shape` or flat)."""
     if out is None:
-        return _new(count, shape, fmt)
+        buf = _new(count, shape, fmt)
+        if not count:
+            return buf, _VOIDP_NULL
+        return buf, _ct.c_void_p(_ct.addressof(_ct.c_char.from_buffer(buf)))
     try:
-        _capi.buffer_address(out, count, (shape, (count,)), fmt)
+        addr = _capi.buffer_address(out, count, (shape, (count,)), fmt)
     except ZeroTwoError as e:
         raise ZeroTwoError(e.status, where, e.detail) from None
-    return out
+    return out, _ct.c_void_p(addr)
 
 
 def version():
@@ -147,8 +154,8 @@ def van_der_corput(n, scramble=0, out=None):
     GrayCodeSample, bit for bit): float32 array of shape (n,)."""
     n = _u32(n, "n", "van_der_corput", ERR_TOO_LARGE)
     scramble = _u32(scramble, "scramble", "van_der_corput")
-    buf = _target(out, n, (n,), "van_der_corput")
-    _lib.zt_van_der_corput(n, scramble, buf)
+    buf, addr = _target(out, n, (n,), "van_der_corput")
+    _lib.zt_van_der_corput(n, scramble, addr)
     return buf
 
 
@@ -158,8 +165,8 @@ def sobol02(n, scramble_x=0, scramble_y=0, out=None):
     n = _u32(n, "n", "sobol02", ERR_TOO_LARGE)
     sx = _u32(scramble_x, "scramble_x", "sobol02")
     sy = _u32(scramble_y, "scramble_y", "sobol02")
-    buf = _target(out, 2 * n, (n, 2), "sobol02")
-    _lib.zt_sobol02(n, sx, sy, buf)
+    buf, addr = _target(out, 2 * n, (n, 2), "sobol02")
+    _lib.zt_sobol02(n, sx, sy, addr)
     return buf
 
 
@@ -168,8 +175,8 @@ def sobol02_owen(n, seed, out=None):
     (every aligned power-of-two block a net on the floats): shape (n, 2)."""
     n = _u32(n, "n", "sobol02_owen", ERR_TOO_LARGE)
     seed = _seed(seed, "sobol02_owen")
-    buf = _target(out, 2 * n, (n, 2), "sobol02_owen")
-    _lib.zt_sobol02_owen(n, seed, buf)
+    buf, addr = _target(out, 2 * n, (n, 2), "sobol02_owen")
+    _lib.zt_sobol02_owen(n, seed, addr)
     return buf
 
 
@@ -177,8 +184,8 @@ def van_der_corput_u32(n, scramble=0, out=None):
     """The 32-bit fixed-point values behind van_der_corput: uint32 (n,)."""
     n = _u32(n, "n", "van_der_corput_u32", ERR_TOO_LARGE)
     scramble = _u32(scramble, "scramble", "van_der_corput_u32")
-    buf = _target(out, n, (n,), "van_der_corput_u32", "I")
-    _lib.zt_van_der_corput_u32(n, scramble, buf)
+    buf, addr = _target(out, n, (n,), "van_der_corput_u32", "I")
+    _lib.zt_van_der_corput_u32(n, scramble, addr)
     return buf
 
 
@@ -187,8 +194,8 @@ def sobol02_u32(n, scramble_x=0, scramble_y=0, out=None):
     n = _u32(n, "n", "sobol02_u32", ERR_TOO_LARGE)
     sx = _u32(scramble_x, "scramble_x", "sobol02_u32")
     sy = _u32(scramble_y, "scramble_y", "sobol02_u32")
-    buf = _target(out, 2 * n, (n, 2), "sobol02_u32", "I")
-    _lib.zt_sobol02_u32(n, sx, sy, buf)
+    buf, addr = _target(out, 2 * n, (n, 2), "sobol02_u32", "I")
+    _lib.zt_sobol02_u32(n, sx, sy, addr)
     return buf
 
 
@@ -367,11 +374,12 @@ class Sampler:
         h = self._h("get_1d_array")
         n = _int32(n, "n", "Sampler.get_1d_array")
         if out is not None:  # checked first: a bad `out` consumes nothing
-            _target(out, n, (n,), "Sampler.get_1d_array")
+            buf, addr = _target(out, n, (n,), "Sampler.get_1d_array")
         ptr = _lib.zt_get_1d_array(h, n)
-        buf = out if out is not None else _new(n, (n,))
+        if out is None:
+            buf, addr = _target(None, n, (n,), "Sampler.get_1d_array")
         if n:
-            _ct.memmove(_capi.buffer_address(buf, None), ptr, 4 * n)
+            _ct.memmove(addr, ptr, 4 * n)
         return buf
 
     def get_2d_array(self, n, out=None):
@@ -379,11 +387,12 @@ class Sampler:
         h = self._h("get_2d_array")
         n = _int32(n, "n", "Sampler.get_2d_array")
         if out is not None:  # checked first: a bad `out` consumes nothing
-            _target(out, 2 * n, (n, 2), "Sampler.get_2d_array")
+            buf, addr = _target(out, 2 * n, (n, 2), "Sampler.get_2d_array")
         ptr = _lib.zt_get_2d_array(h, n)
-        buf = out if out is not None else _new(2 * n, (n, 2))
+        if out is None:
+            buf, addr = _target(None, 2 * n, (n, 2), "Sampler.get_2d_array")
         if n:
-            _ct.memmove(_capi.buffer_address(buf, None), ptr, 8 * n)
+            _ct.memmove(addr, ptr, 8 * n)
         return buf
 
     # bulk
@@ -392,8 +401,8 @@ class Sampler:
         The sample cursor does not move."""
         h = self._h("pixel_1d")
         dim = _int32(dim, "dim", "Sampler.pixel_1d")
-        buf = _target(out, self._spp, (self._spp,), "Sampler.pixel_1d")
-        _lib.zt_pixel_1d(h, dim, buf)
+        buf, addr = _target(out, self._spp, (self._spp,), "Sampler.pixel_1d")
+        _lib.zt_pixel_1d(h, dim, addr)
         return buf
 
     def pixel_2d(self, dim, out=None):
@@ -401,6 +410,6 @@ class Sampler:
         (spp, 2)."""
         h = self._h("pixel_2d")
         dim = _int32(dim, "dim", "Sampler.pixel_2d")
-        buf = _target(out, 2 * self._spp, (self._spp, 2), "Sampler.pixel_2d")
-        _lib.zt_pixel_2d(h, dim, buf)
+        buf, addr = _target(out, 2 * self._spp, (self._spp, 2), "Sampler.pixel_2d")
+        _lib.zt_pixel_2d(h, dim, addr)
         return buf

@@ -127,12 +127,15 @@ def buffer_address(obj, count, shapes=None, fmt="f"):
 class FloatOut:
     """argtype of `float *` and `zt_float2 *` outputs: a writable,
     C-contiguous float32 buffer (numpy array, array.array('f'), ctypes
-    array of c_float).  Anything else raises ctypes.ArgumentError.  The
-    caller (zerotwo/__init__.py) checks the size first."""
+    array of c_float), checked here, or a ctypes.c_void_p address (taken
+    as is: zerotwo/__init__.py passes one after its own checks).  Anything
+    else raises ctypes.ArgumentError.  The size is the caller's to check."""
     fmt = "f"
 
     @classmethod
     def from_param(cls, obj):
+        if type(obj) is ctypes.c_void_p:  # an address the caller vouches for
+            return obj
         return ctypes.c_void_p(buffer_address(obj, None, None, cls.fmt))
 
 
