@@ -90,6 +90,15 @@ def fmt_s(v):
     return "%.2f µs" % (v * 1e6)
 
 
+def fmt_ns(v):
+    v = float(v)
+    if v < 1e3:
+        return "%.2f ns" % v
+    if v < 1e6:
+        return "%.2f µs" % (v / 1e3)
+    return "%.2f ms" % (v / 1e6)
+
+
 def table(header, rows):
     out = ["| " + " | ".join(header) + " |",
            "|" + "|".join("---" for _ in header) + "|"]
@@ -112,9 +121,9 @@ def speed_table(rows, quick):
                   if r.get("ratio_min") else "")
         per = ""
         if r.get("zerotwo_ns_per_unit"):
-            per = "%.2f / %.2f ns per %s" % (float(r["zerotwo_ns_per_unit"]),
-                                           float(r["baseline_ns_per_unit"]),
-                                           r["unit"].replace("_", " "))
+            per = "%s / %s per %s" % (fmt_ns(r["zerotwo_ns_per_unit"]),
+                                      fmt_ns(r["baseline_ns_per_unit"]),
+                                      r["unit"].replace("_", " "))
         body.append([r["benchmark"],
                      "%s [%s, %s]" % (fmt_s(r["zerotwo_median_s"]),
                                       fmt_s(r["zerotwo_min_s"]), fmt_s(r["zerotwo_max_s"])),
@@ -160,6 +169,38 @@ def error_tables(err, slopes):
                            + ["slope", "ns/sample N=%d" % ns[-1], "ns/sample N=%d" % ns[0]],
                            rows))
     return "\n\n".join(out)
+
+
+def key_table(err, slopes, speed, py_rows, stamp, model, cores, commit):
+    """The compact table the top README shows."""
+    sl = {(r["integrand"], r["sampler"]): float(r["slope"]) for r in slopes}
+    rm = {(r["integrand"], r["sampler"], int(r["n"])): r for r in err}
+    ns = sorted({int(r["n"]) for r in err if r["integrand"] == "gauss"})
+    n = 4096 if 4096 in ns else ns[-1]
+    rows = []
+    for s in SAMPLERS:
+        def sv(i):
+            return "%.2f" % sl[(i, s)] if (i, s) in sl else ""
+        r = rm.get(("gauss", s, n))
+        rows.append([s, sv("gauss"), sv("disk"), sv("scene"),
+                     "%.2e" % float(r["rmse"]) if r else "",
+                     "%.1f" % float(r["ns_per_sample"]) if r else ""])
+    t1 = table(["sampler", "slope (a) Gaussian", "slope (b) disk", "slope (c) scene",
+                "RMSE (a) N=%d" % n, "ns/sample (a) N=%d" % n], rows)
+    srows = []
+    for r in list(speed) + list(py_rows):
+        if not r.get("target"):
+            continue
+        per = ("%s / %s per %s" % (fmt_ns(r["zerotwo_ns_per_unit"]),
+                                   fmt_ns(r["baseline_ns_per_unit"]),
+                                   r["unit"].replace("_", " "))
+               if r.get("zerotwo_ns_per_unit") else "")
+        srows.append([r["benchmark"], "%.2f" % float(r["ratio"]), "<= " + r["target"],
+                      "yes" if float(r["ratio"]) <= float(r["target"]) else "no", per])
+    t2 = table(["speed (zerotwo / baseline, medians)", "ratio", "target", "met",
+                "zerotwo / baseline"], srows)
+    return ("Measured %s on %s (%d cores), commit %s.\n\n%s\n\n%s\n"
+            % (stamp, model, cores, commit, t1, t2))
 
 
 def accuracy_targets(err, slopes):
@@ -280,18 +321,36 @@ def main():
                 "points and evaluate the integrand (for (c): render), divided by N, "
                 "from the same run.  (c) is the mean over pixels of the squared "
                 "error against the exact reference, one light sample per camera "
-                "sample, N = spp.\n\n" + error_tables(err, slopes))
+                "sample, N = spp.  The zerotwo samplers are used as a renderer uses "
+                "them: one pixel with spp = N, the first 2D dimension of each sample; "
+                "randomisation r is pixel (r, 0) in PIXEL mode and "
+                "`zt_sampler_clone(proto, r)` in PBRT3 mode, whose `zt_start_pixel` "
+                "fills all 4 sampled dimensions (12 values per sample) although one "
+                "2D dimension is used: that is in its ns/sample.\n\n" + error_tables(err, slopes))
     report = "\n\n".join([head, "![RMSE against time per estimate](error-vs-time.png)",
                           acc_text, speed_text, err_text]) + "\n"
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write(report)
+    key = key_table(err, slopes, speed, py_rows, stamp, model, cores, git_commit())
+    with open(os.path.join(a.out, "key-table.md"), "w") as f:
+        f.write(key)
     print("\n" + "\n\n".join([head, acc_text, speed_text, err_text]) + "\n")
     print("report: wrote %s, %s and the CSV files in %s" %
           (os.path.join(a.out, "report.md"), png, a.out))
     if a.publish:
         shutil.copyfile(os.path.join(a.out, "report.md"), os.path.join(HERE, "report.md"))
         shutil.copyfile(png, os.path.join(HERE, "error-vs-time.png"))
-        print("report: copied to bench/report.md and bench/error-vs-time.png")
+        readme = os.path.join(HERE, "README.md")
+        with open(readme) as f:
+            text = f.read()
+        begin, end = "<!-- key-table -->\n", "<!-- /key-table -->"
+        if begin in text and end in text:
+            text = (text[:text.index(begin) + len(begin)] + key
+                    + text[text.index(end):])
+            with open(readme, "w") as f:
+                f.write(text)
+        print("report: copied to bench/report.md and bench/error-vs-time.png; "
+              "key table into bench/README.md")
     if failed:
         print("report: FAILED: " + ", ".join(failed), file=sys.stderr)
         return 1
