@@ -10,8 +10,7 @@ here=$(dirname "$0")
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/zt-names.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT INT TERM
 
-sed -n '/global:/,/local:/p' "$map" | sed -e '/global:/d' -e '/local:/d' \
-    -e 's/[ \t;]//g' -e '/^$/d' | sort -u > "$tmp/map"
+sh "$here/../abi/map_symbols.sh" "$map" | sort -u > "$tmp/map"
 sh "$here/names.sh" "$@" | awk '{ print $2 }' | sort -u > "$tmp/names"
 
 status=0

@@ -107,8 +107,7 @@ done
 [ -f "$tmp/pages" ] || : > "$tmp/pages"
 
 # The map's global symbols.
-sed -n '/global:/,/local:/p' "$map" | sed -e '/global:/d' -e '/local:/d' \
-    -e 's/[ \t;]//g' -e '/^$/d' | sort > "$tmp/map"
+sh "$(dirname "$0")/../abi/map_symbols.sh" "$map" > "$tmp/map"
 
 awk -F '\t' -v hdrfile="$tmp/header" -v mapfile="$tmp/map" '
     BEGIN {
