@@ -14,7 +14,7 @@ add_project_arguments('-ffp-contract=off', language : 'c')
 inc = include_directories('include')
 map = files('lib/zerotwo.map')
 lib_src = files(
-  'lib/graycode.c', 'lib/options.c', 'lib/pbrt3.c', 'lib/pcg32.c',
+  'lib/graycode.c', 'lib/kernel.c', 'lib/options.c', 'lib/pbrt3.c', 'lib/pcg32.c',
   'lib/pixel.c', 'lib/sampler.c', 'lib/status.c', 'lib/stream.c')
 
 zerotwo = both_libraries('zerotwo', lib_src,

@@ -18,27 +18,13 @@
  * O(1) and a dimension nobody asks for costs nothing.
  */
 #include <stdlib.h>
-#include <string.h>
 
-#include "convert.h"
 #include "internal.h"
-#include "owen.h"
+#include "kernel.h"
+#include "pixel.h"
 
 /* Hash domains: what a key is for. */
 enum { DOMAIN_1D = 0, DOMAIN_2D = 1, DOMAIN_1D_ARRAY = 2, DOMAIN_2D_ARRAY = 3 };
-
-typedef struct pixel_data {
-    uint64_t seed_key;  /* from the seed, once */
-    uint64_t pixel_key; /* from seed_key and the current pixel */
-    unsigned spp_bits;  /* log2(spp) */
-    int32_t cap[2];
-    float **b1d;        /* per 1D array: one sample's n values */
-    zt_float2 **b2d;
-} pixel_data;
-
-typedef struct dim_keys {
-    uint32_t perm, x, y;
-} dim_keys;
 
 static uint64_t seed_key_of(uint64_t seed)
 {
@@ -51,50 +37,29 @@ static uint64_t pixel_key_of(uint64_t seed_key, int32_t x, int32_t y)
     return zt_mix64(seed_key ^ zt_mix64(xy + 0x9e3779b97f4a7c15ULL));
 }
 
-static dim_keys keys_of(uint64_t pixel_key, unsigned domain, uint32_t dim)
+/* The pattern of one dimension (or array) of the current pixel. */
+static zt_pattern pattern_of(const zt_sampler *s, unsigned domain,
+                             uint32_t dim, unsigned bits)
 {
+    const pixel_data *p = (const pixel_data *)s->data;
     uint64_t d = ((uint64_t)domain << 32) | dim;
-    uint64_t h = zt_mix64(pixel_key + d * 0x9e3779b97f4a7c15ULL);
+    uint64_t h = zt_mix64(p->pixel_key + d * 0x9e3779b97f4a7c15ULL);
     uint64_t g = zt_mix64(h ^ 0xd1b54a32d192ed03ULL);
-    dim_keys k;
-    k.perm = (uint32_t)h;
-    k.x = (uint32_t)(h >> 32);
-    k.y = (uint32_t)g;
-    return k;
+    zt_pattern pat;
+    pat.k.perm = (uint32_t)h;
+    pat.k.x = (uint32_t)(h >> 32);
+    pat.k.y = (uint32_t)g;
+    pat.bits = bits;
+    pat.shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
+    pat.scramble = s->opt.scramble;
+    return pat;
 }
 
-/* The index into the sequence of element q (of 2^bits), shuffled or not. */
-static inline uint32_t sequence_index(uint32_t q, uint32_t perm_key,
-                                      unsigned bits, int shuffle)
+/* The samples [8b, 8b + 8) of the pixel that hold sample i. */
+static uint32_t block_count(const zt_sampler *s, uint32_t base)
 {
-    return shuffle ? zt_index_perm(q, perm_key, bits) : q;
-}
-
-/* The scrambled 32-bit value from a bit-reversed Sobol' coordinate r. */
-static inline uint32_t scramble_rev(uint32_t r, uint32_t key, int scramble)
-{
-    switch (scramble) {
-    case ZT_SCRAMBLE_OWEN:
-        return zt_reverse32(zt_owen_rev(r, key));
-    case ZT_SCRAMBLE_XOR:
-        return zt_reverse32(r) ^ key;
-    default:
-        return zt_reverse32(r);
-    }
-}
-
-static inline float value_1d(uint32_t j, const dim_keys *k, int scramble)
-{
-    /* Van der Corput of j, bit-reversed, is j itself. */
-    return zt_float_exact(scramble_rev(j, k->x, scramble));
-}
-
-static inline zt_float2 value_2d(uint32_t j, const dim_keys *k, int scramble)
-{
-    zt_float2 v;
-    v.x = zt_float_exact(scramble_rev(j, k->x, scramble));
-    v.y = zt_float_exact(scramble_rev(zt_sobol1_rev(j), k->y, scramble));
-    return v;
+    uint64_t left = (uint64_t)s->opt.samples_per_pixel - base;
+    return left < ZT_BLOCK ? (uint32_t)left : ZT_BLOCK;
 }
 
 /* ------------------------------------------------------------ the mode */
@@ -210,81 +175,113 @@ static zt_status pixel_request_array(zt_sampler *s, int kind, int32_t n)
 static void pixel_start_pixel(zt_sampler *s)
 {
     pixel_data *p = (pixel_data *)s->data;
+    int d;
     p->pixel_key = pixel_key_of(p->seed_key, s->px, s->py);
+    for (d = 0; d < ZT_CACHE_DIMS; ++d) {
+        p->c1[d].tag = p->c2[d].tag = 0;
+        p->c1[d].keyed = p->c2[d].keyed = 0;
+    }
+}
+
+/* A value outside the cache, or a block to compute: kept out of line so
+ * that a hit is a compare and a load. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ZT_NOINLINE __attribute__((noinline))
+#else
+#define ZT_NOINLINE
+#endif
+
+static ZT_NOINLINE float get_1d_slow(zt_sampler *s, int32_t dim)
+{
+    pixel_data *p = (pixel_data *)s->data;
+    uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
+    slot1 *c;
+    if (dim >= ZT_CACHE_DIMS) {
+        zt_pattern pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+        return zt_pattern_1d(&pat, i);
+    }
+    c = &p->c1[dim];
+    if (!c->keyed) {
+        c->pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+        c->keyed = 1;
+    }
+    zt_fill_1d(&c->pat, base, block_count(s, base), c->v);
+    c->tag = i / ZT_BLOCK + 1u;
+    return c->v[i % ZT_BLOCK];
+}
+
+static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
+{
+    pixel_data *p = (pixel_data *)s->data;
+    uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
+    slot2 *c;
+    if (dim >= ZT_CACHE_DIMS) {
+        zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+        return zt_pattern_2d(&pat, i);
+    }
+    c = &p->c2[dim];
+    if (!c->keyed) {
+        c->pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+        c->keyed = 1;
+    }
+    zt_fill_2d(&c->pat, base, block_count(s, base), c->v);
+    c->tag = i / ZT_BLOCK + 1u;
+    return c->v[i % ZT_BLOCK];
 }
 
 static float pixel_get_1d(zt_sampler *s, int32_t dim)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    dim_keys k = keys_of(p->pixel_key, DOMAIN_1D, (uint32_t)dim);
-    int shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    uint32_t j = sequence_index((uint32_t)s->index, k.perm, 32, shuffle);
-    return value_1d(j, &k, s->opt.scramble);
+    float v;
+    if (zt_pixel_cached_1d(s, dim, &v))
+        return v;
+    return get_1d_slow(s, dim);
 }
 
 static zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    dim_keys k = keys_of(p->pixel_key, DOMAIN_2D, (uint32_t)dim);
-    int shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    uint32_t j = sequence_index((uint32_t)s->index, k.perm, 32, shuffle);
-    return value_2d(j, &k, s->opt.scramble);
+    zt_float2 v;
+    if (zt_pixel_cached_2d(s, dim, &v))
+        return v;
+    return get_2d_slow(s, dim);
 }
 
 /* Array `index` of size n = 2^log_n: element e of sample i is point
- * q = i * n + e of a 2^(log_spp + log_n)-point prefix, permuted within it,
+ * q = i * n + e of a 2^(log_spp + log_n)-point range, permuted within it,
  * so each sample's block of n is a net and so is the union. */
 static const void *pixel_get_array(zt_sampler *s, int kind, int32_t index)
 {
     pixel_data *p = (pixel_data *)s->data;
     int32_t n = s->array_size[kind - 1][index];
-    int shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    int scramble = s->opt.scramble;
-    unsigned log_n, bits;
-    uint32_t base, e;
-    dim_keys k;
+    unsigned log_n;
+    uint32_t base;
+    zt_pattern pat;
 
     if (n == 0)
         return kind == 1 ? (const void *)p->b1d[index] : (const void *)p->b2d[index];
     log_n = zt_log2_pow2((uint64_t)n);
-    bits = p->spp_bits + log_n; /* <= 32 by the request limit */
     base = (uint32_t)((uint64_t)s->index << log_n);
-    k = keys_of(p->pixel_key, kind == 1 ? DOMAIN_1D_ARRAY : DOMAIN_2D_ARRAY,
-                (uint32_t)index);
+    /* bits <= 32 by the request limit spp * n <= 2^32 */
+    pat = pattern_of(s, kind == 1 ? DOMAIN_1D_ARRAY : DOMAIN_2D_ARRAY,
+                     (uint32_t)index, p->spp_bits + log_n);
     if (kind == 1) {
-        float *out = p->b1d[index];
-        for (e = 0; e < (uint32_t)n; ++e)
-            out[e] = value_1d(sequence_index(base | e, k.perm, bits, shuffle), &k, scramble);
-        return out;
-    } else {
-        zt_float2 *out = p->b2d[index];
-        for (e = 0; e < (uint32_t)n; ++e)
-            out[e] = value_2d(sequence_index(base | e, k.perm, bits, shuffle), &k, scramble);
-        return out;
+        zt_fill_1d(&pat, base, (uint32_t)n, p->b1d[index]);
+        return p->b1d[index];
     }
+    zt_fill_2d(&pat, base, (uint32_t)n, p->b2d[index]);
+    return p->b2d[index];
 }
 
 static zt_status pixel_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    dim_keys k = keys_of(p->pixel_key, DOMAIN_1D, (uint32_t)dim);
-    int shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    int scramble = s->opt.scramble;
-    uint64_t i, spp = (uint64_t)s->opt.samples_per_pixel;
-    for (i = 0; i < spp; ++i)
-        out[i] = value_1d(sequence_index((uint32_t)i, k.perm, 32, shuffle), &k, scramble);
+    zt_pattern pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+    zt_fill_1d(&pat, 0, (uint32_t)s->opt.samples_per_pixel, out);
     return ZT_OK;
 }
 
 static zt_status pixel_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    dim_keys k = keys_of(p->pixel_key, DOMAIN_2D, (uint32_t)dim);
-    int shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    int scramble = s->opt.scramble;
-    uint64_t i, spp = (uint64_t)s->opt.samples_per_pixel;
-    for (i = 0; i < spp; ++i)
-        out[i] = value_2d(sequence_index((uint32_t)i, k.perm, 32, shuffle), &k, scramble);
+    zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+    zt_fill_2d(&pat, 0, (uint32_t)s->opt.samples_per_pixel, out);
     return ZT_OK;
 }
 
@@ -298,18 +295,20 @@ const zt_mode zt_mode_pixel = {
 
 zt_status zt_sobol02_owen(uint32_t n, uint64_t seed, zt_float2 *out)
 {
-    /* key x = low 32 bits, key y = high 32 bits of mix64(seed). */
+    /* Natural order (no index permutation); Owen keys: x = the low 32
+     * bits, y = the high 32 bits of mix64(seed). */
     uint64_t h = zt_mix64(seed);
-    dim_keys k;
-    uint32_t i;
+    zt_pattern pat;
     if (n == 0)
         return ZT_OK;
     if (!out)
         return ZT_ERR_INVALID_ARGUMENT;
-    k.perm = 0;
-    k.x = (uint32_t)h;
-    k.y = (uint32_t)(h >> 32);
-    for (i = 0; i < n; ++i)
-        out[i] = value_2d(i, &k, ZT_SCRAMBLE_OWEN);
+    pat.k.perm = 0;
+    pat.k.x = (uint32_t)h;
+    pat.k.y = (uint32_t)(h >> 32);
+    pat.bits = 32;
+    pat.shuffle = 0;
+    pat.scramble = ZT_SCRAMBLE_OWEN;
+    zt_fill_2d(&pat, 0, n, out);
     return ZT_OK;
 }

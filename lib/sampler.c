@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "pixel.h"
 
 static int valid(const zt_sampler *s)
 {
@@ -243,17 +244,26 @@ static int32_t next_dim(zt_sampler *s, int k)
 
 float zt_get_1d(zt_sampler *s)
 {
+    int32_t d;
+    float v;
     if (!valid(s) || !in_sample(s))
         return 0.0f;
-    return s->mode->get_1d(s, next_dim(s, 0));
+    d = next_dim(s, 0);
+    if (s->mode == &zt_mode_pixel && zt_pixel_cached_1d(s, d, &v))
+        return v;
+    return s->mode->get_1d(s, d);
 }
 
 zt_float2 zt_get_2d(zt_sampler *s)
 {
-    zt_float2 zero = {0.0f, 0.0f};
+    zt_float2 zero = {0.0f, 0.0f}, v;
+    int32_t d;
     if (!valid(s) || !in_sample(s))
         return zero;
-    return s->mode->get_2d(s, next_dim(s, 1));
+    d = next_dim(s, 1);
+    if (s->mode == &zt_mode_pixel && zt_pixel_cached_2d(s, d, &v))
+        return v;
+    return s->mode->get_2d(s, d);
 }
 
 static const void *get_array(zt_sampler *s, int kind, int32_t n)

@@ -1,0 +1,64 @@
+/* pixel.h - PIXEL mode's data, shared with sampler.c only for the inline
+ * cache lookup of zt_get_1d / zt_get_2d (a hit then costs no call into the
+ * mode; measured in bench/, the indirect call and its prologue were a
+ * third of a get). */
+#ifndef ZT_PIXEL_H
+#define ZT_PIXEL_H
+
+#include "internal.h"
+#include "kernel.h"
+
+/* zt_get_1d / zt_get_2d compute the dimensions below ZT_CACHE_DIMS in
+ * aligned blocks of ZT_BLOCK samples (one AVX2 pass), so a pixel loop
+ * pays the hashing once per 8 samples; any other value is computed alone.
+ * The cache never changes a value: it only holds what the kernel gave. */
+enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 8 };
+
+typedef struct slot1 {
+    uint32_t tag;    /* block index + 1 held in v; 0: none */
+    int keyed;       /* pat is this pixel's */
+    zt_pattern pat;
+    float v[ZT_BLOCK];
+} slot1;
+
+typedef struct slot2 {
+    uint32_t tag;
+    int keyed;
+    zt_pattern pat;
+    zt_float2 v[ZT_BLOCK];
+} slot2;
+
+typedef struct pixel_data {
+    uint64_t seed_key;  /* from the seed, once */
+    uint64_t pixel_key; /* from seed_key and the current pixel */
+    unsigned spp_bits;  /* log2(spp) */
+    int32_t cap[2];
+    float **b1d;        /* per 1D array: one sample's n values */
+    zt_float2 **b2d;
+    slot1 c1[ZT_CACHE_DIMS];
+    slot2 c2[ZT_CACHE_DIMS];
+} pixel_data;
+
+static inline int zt_pixel_cached_1d(const zt_sampler *s, int32_t dim, float *v)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    uint32_t i = (uint32_t)s->index;
+    if (dim < ZT_CACHE_DIMS && p->c1[dim].tag == i / ZT_BLOCK + 1u) {
+        *v = p->c1[dim].v[i % ZT_BLOCK];
+        return 1;
+    }
+    return 0;
+}
+
+static inline int zt_pixel_cached_2d(const zt_sampler *s, int32_t dim, zt_float2 *v)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    uint32_t i = (uint32_t)s->index;
+    if (dim < ZT_CACHE_DIMS && p->c2[dim].tag == i / ZT_BLOCK + 1u) {
+        *v = p->c2[dim].v[i % ZT_BLOCK];
+        return 1;
+    }
+    return 0;
+}
+
+#endif
