@@ -68,7 +68,12 @@ def machine():
     return model, os.cpu_count() or 0
 
 
+COMMIT = ""
+
+
 def git_commit():
+    if COMMIT:
+        return COMMIT
     rev = first_line(["git", "-C", ROOT, "rev-parse", "--short=12", "HEAD"])
     dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--",
                             "lib", "include", "bench", "tools"],
@@ -238,8 +243,12 @@ def main():
     ap.add_argument("--cflags", default="")
     ap.add_argument("--build", default="make")
     ap.add_argument("--libflags", default="")
+    ap.add_argument("--commit", default="",
+                    help="the commit to record when OUT is not built from a git tree")
     ap.add_argument("--publish", action="store_true")
     a = ap.parse_args()
+    global COMMIT
+    COMMIT = a.commit
 
     ensure_packages()
     os.makedirs(a.out, exist_ok=True)
@@ -264,7 +273,11 @@ def main():
         if subprocess.run(pcmd, env=env).returncode == 0 and os.path.exists(py_csv):
             py_rows = read_csv(py_csv)
             for r in py_rows:
-                r["target"] = "%.1f" % PYTHON_TARGET
+                # The binding's calls against scipy carry the target; the
+                # per-sample Python loop is shown for information (its cost
+                # is the interpreter's, not the binding's bulk path).
+                r["target"] = ("" if r["benchmark"].endswith("_per_call")
+                               else "%.1f" % PYTHON_TARGET)
         else:
             failed.append("bench_python.py")
             py_note = "bench/bench_python.py failed: no Python rows."
@@ -313,7 +326,9 @@ def main():
         "the ratio is median(zerotwo) / median(baseline), with the range of the "
         "per-repetition ratios beside it.",
         speed_table(speed, a.quick),
-        "Python binding against `scipy.stats.qmc.Sobol`:" if py_rows or py_note else "",
+        "Python binding against `scipy.stats.qmc.Sobol` (bench/bench_python.py; "
+        "wall clock, `time.perf_counter`; the `_per_call` row, a Python loop of "
+        "per-sample calls, is shown for information):" if py_rows or py_note else "",
         speed_table(py_rows, a.quick) if py_rows else py_note,
     ]))
     acc_text = "## Accuracy targets\n\n" + accuracy_targets(err, slopes)
