@@ -40,10 +40,64 @@ void zt_gray_sobol_u32(uint32_t n, uint32_t sx, uint32_t sy, uint32_t *out)
     }
 }
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+
+/* zt_float_pbrt on four words.  SSE2 converts only signed words, so v is
+ * split as hi * 2^16 + lo: both halves convert exactly, hi * 2^16 is
+ * exact, and the one rounding of the sum is that of (float)v, to nearest
+ * even.  Then the exact scale and pbrt's clamp. */
+static inline __m128 pbrt_float_x4(__m128i v)
+{
+    __m128 hi = _mm_cvtepi32_ps(_mm_srli_epi32(v, 16));
+    __m128 lo = _mm_cvtepi32_ps(_mm_and_si128(v, _mm_set1_epi32(0xffff)));
+    __m128 f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65536.0f)), lo);
+    return _mm_min_ps(_mm_mul_ps(f, _mm_set1_ps(0x1p-32f)), _mm_set1_ps(0x1.fffffep-1f));
+}
+
+/* An aligned block of four Gray-code points is P, P^C0, P^C0^C1, P^C1
+ * (the steps inside it are columns ctz(4b+1), ctz(4b+2), ctz(4b+3) =
+ * 0, 1, 0 for every b), and the next block starts at P^C1^C[ctz(4b+4)].
+ * So four points cost two XORs of constant vectors and one ctz. */
+#define ZT_GRAY_BLOCKS 1
+static uint32_t gray_vdc_x4(uint32_t n, uint32_t *v, float *out)
+{
+    const __m128i off = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
+    uint32_t i;
+    for (i = 0; i + 4 <= n; i += 4) {
+        __m128i p = _mm_xor_si128(_mm_set1_epi32((int)*v), off);
+        _mm_storeu_ps(out + i, pbrt_float_x4(p));
+        *v ^= 0x40000000u ^ (0x80000000u >> zt_ctz32(i + 4u));
+    }
+    return i;
+}
+
+static uint32_t gray_sobol_x4(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *out)
+{
+    /* y columns 0 and 1 are 0x80000000 and 0xc0000000 */
+    const __m128i ox = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
+    const __m128i oy = _mm_setr_epi32(0, (int)0x80000000u, 0x40000000, (int)0xc0000000u);
+    uint32_t i;
+    for (i = 0; i + 4 <= n; i += 4) {
+        unsigned c = zt_ctz32(i + 4u);
+        __m128 fx = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*x), ox));
+        __m128 fy = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*y), oy));
+        _mm_storeu_ps(&out[i].x, _mm_unpacklo_ps(fx, fy));     /* x0 y0 x1 y1 */
+        _mm_storeu_ps(&out[i + 2].x, _mm_unpackhi_ps(fx, fy)); /* x2 y2 x3 y3 */
+        *x ^= 0x40000000u ^ (0x80000000u >> c);
+        *y ^= 0xc0000000u ^ zt_sobol_matrix1[c];
+    }
+    return i;
+}
+#endif
+
 void zt_gray_vdc_float(uint32_t n, uint32_t scramble, float *out)
 {
-    uint32_t v = scramble, i;
-    for (i = 0; i < n; ++i) {
+    uint32_t v = scramble, i = 0;
+#ifdef ZT_GRAY_BLOCKS
+    i = gray_vdc_x4(n, &v, out);
+#endif
+    for (; i < n; ++i) {
         out[i] = zt_float_pbrt(v);
         v ^= ZT_VDC_COLUMN(i);
     }
@@ -51,8 +105,11 @@ void zt_gray_vdc_float(uint32_t n, uint32_t scramble, float *out)
 
 void zt_gray_sobol_float(uint32_t n, uint32_t sx, uint32_t sy, zt_float2 *out)
 {
-    uint32_t x = sx, y = sy, i;
-    for (i = 0; i < n; ++i) {
+    uint32_t x = sx, y = sy, i = 0;
+#ifdef ZT_GRAY_BLOCKS
+    i = gray_sobol_x4(n, &x, &y, out);
+#endif
+    for (; i < n; ++i) {
         unsigned c = zt_ctz32(i + 1u);
         out[i].x = zt_float_pbrt(x);
         out[i].y = zt_float_pbrt(y);

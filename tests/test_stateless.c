@@ -163,6 +163,40 @@ static void test_floats_match_u32(void)
     CHECK(!bad, "sobol02 floats are pbrt's conversion of the u32 values");
 }
 
+/* The block fill converts four words at a time (hi * 2^16 + lo, one
+ * rounding): compare it with the scalar (float)v on values at rounding
+ * ties (v = k * 256 + 128 above 2^31: exactly between two floats, where
+ * round-to-nearest-even decides), just below the 1.0 edge, and random. */
+static void test_block_conversion_at_ties(void)
+{
+    static float f[8];
+    static zt_float2 p[8];
+    static uint32_t u[16];
+    uint64_t h = 1;
+    int t, bad = 0, k;
+    for (t = 0; t < 200000; ++t) {
+        uint32_t s;
+        h = h * 6364136223846793005ULL + 1442695040888963407ULL;
+        s = (uint32_t)(h >> 32);
+        if (t % 3 == 0)
+            s = (s & ~0xffu) | 0x80u; /* a tie for values >= 2^31 */
+        if (t % 3 == 1)
+            s = (s & ~0x1ffu) | 0x100u; /* a tie for values in [2^24, 2^25) scaled */
+        if (t % 1000 == 0)
+            s = 0xffffff7fu + (uint32_t)(t / 1000 % 2); /* the 1.0 edge */
+        zt_van_der_corput(8, s, f);
+        zt_van_der_corput_u32(8, s, u);
+        for (k = 0; k < 8; ++k)
+            bad |= float_bits(f[k]) != float_bits(fminf((float)u[k] * 0x1p-32f, 0x1.fffffep-1f));
+        zt_sobol02(8, s, ~s, p);
+        zt_sobol02_u32(8, s, ~s, u);
+        for (k = 0; k < 8; ++k)
+            bad |= float_bits(p[k].x) != float_bits(fminf((float)u[2 * k] * 0x1p-32f, 0x1.fffffep-1f)) ||
+                   float_bits(p[k].y) != float_bits(fminf((float)u[2 * k + 1] * 0x1p-32f, 0x1.fffffep-1f));
+    }
+    CHECK(!bad, "block conversion equals (float)v * 2^-32 at ties and edges");
+}
+
 static void test_prefix_and_bad_input(void)
 {
     static zt_float2 a[100], b[37];
@@ -224,6 +258,7 @@ int main(void)
     test_aligned_blocks_are_nets();
     test_pbrt_conversion();
     test_floats_match_u32();
+    test_block_conversion_at_ties();
     test_prefix_and_bad_input();
     test_owen_sequence();
     return check_report("test_stateless");
