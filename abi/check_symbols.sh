@@ -20,7 +20,7 @@ awk '$2 != "A" { print $3 }' "$tmp/nm" | sort > "$tmp/lib"
 
 status=0
 for s in $(comm -23 "$tmp/lib" "$tmp/map"); do
-    echo "FAIL: $lib exports $s, which $map does not list so"
+    echo "FAIL: $lib exports $s, which $map does not list (with that version)"
     status=1
 done
 for s in $(comm -13 "$tmp/lib" "$tmp/map"); do
