@@ -1,6 +1,7 @@
 # zerotwo - GNU make build.  Same products and tests as meson.build.
 #
 #   make                 library (shared + static), pkg-config file, tools
+#   make test            check/install the test dependencies, then make check
 #   make check           every test; ends with "N passed, N failed"
 #   make check-sanitize  the C tests under ASan + UBSan
 #   make install PREFIX=/usr/local DESTDIR=
@@ -43,7 +44,7 @@ CHECK_TESTS     :=
 INSTALL_TARGETS := install-lib
 CLEAN_DIRS      := $(B) build-make-san
 
-.PHONY: all check check-sanitize install install-lib clean
+.PHONY: all test check check-sanitize install install-lib clean
 all: real-all
 
 $(B)/lib/%.o: lib/%.c $(LIB_HDR) | $(B)/lib
@@ -76,11 +77,19 @@ include tests/tests.mk
 -include bindings/python/python.mk
 -include bench/bench.mk
 -include tests/fuzz/fuzz.mk
+-include tests/determinism/determinism.mk
 
 real-all: $(ALL_TARGETS)
 
 check: $(ALL_TARGETS) $(CHECK_DEPS)
 	@sh tests/runner.sh $(CHECK_TESTS)
+
+# The README's test command: check (and install, as root) what the tests
+# need, say so, then build and run every test.  Ends with the runner's
+# summary line.
+test:
+	@sh scripts/deps.sh test
+	@$(MAKE) --no-print-directory check
 
 # The C tests again, built with ASan + UBSan; any report is fatal.
 # allocator_may_return_null: the limit tests ask for huge blocks on purpose.
