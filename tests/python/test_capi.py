@@ -223,3 +223,12 @@ def test_the_package_under_test():
         assert here != src, "ZEROTWO_TEST_INSTALLED=1 but the source tree's package was imported"
     else:
         assert here == src
+
+
+def test_error_pickles():
+    import pickle
+    e = zerotwo.ZeroTwoError(zerotwo.ERR_BAD_STATE, "Sampler.get_1d", "the sampler is closed")
+    f = pickle.loads(pickle.dumps(e))
+    assert type(f) is zerotwo.ZeroTwoError
+    assert (f.status, f.function, f.detail, f.message, str(f)) == \
+        (e.status, e.function, e.detail, e.message, str(e))

@@ -209,6 +209,7 @@ def test_sample_loop_and_past_the_end():
     assert s.set_sample_number(2 ** 80) is False
     raises(E.ERR_BAD_STATE, s.get_2d)
     raises(E.ERR_INVALID_ARGUMENT, s.set_sample_number, -1)
+    raises(E.ERR_INVALID_ARGUMENT, s.set_sample_number, -2 ** 64)  # not wrapped to 0
     assert s.set_sample_number(3) is True
     v = s.get_1d()
     assert isinstance(v, float) and 0 <= v < 1

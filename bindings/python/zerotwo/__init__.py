@@ -358,9 +358,10 @@ class Sampler:
     def set_sample_number(self, i):
         """Jump to sample i of the current pixel; True if i < spp."""
         i = _int(i, "i", "Sampler.set_sample_number")
-        # Beyond int64 is beyond spp: the C call's answer for that is 0.
+        # Beyond int64 is beyond spp (the C answer: 0); below it, negative
+        # (INVALID_ARGUMENT): clamp rather than let ctypes wrap it.
         return _lib.zt_set_sample_number(self._h("set_sample_number"),
-                                         min(i, _INT64_MAX)) != 0
+                                         max(min(i, _INT64_MAX), -1)) != 0
 
     def get_1d(self):
         return _lib.zt_get_1d(self._h("get_1d"))

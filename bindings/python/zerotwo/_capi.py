@@ -51,6 +51,9 @@ class ZeroTwoError(Exception):
             text = "%s: %s" % (function, text)
         super().__init__(text)
 
+    def __reduce__(self):  # picklable (multiprocessing): rebuilt from its parts
+        return (type(self), (self.status, self.function, self.detail))
+
     @property
     def name(self):
         return STATUS_NAMES.get(self.status, "status %d" % self.status)
