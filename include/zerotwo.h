@@ -164,9 +164,11 @@ ZT_API int32_t zt_round_count(const zt_sampler *s, int32_t n);
 ZT_API zt_status zt_request_1d_array(zt_sampler *s, int32_t n);
 ZT_API zt_status zt_request_2d_array(zt_sampler *s, int32_t n);
 
-/* Begin pixel (x, y) at sample 0.  Any int32 coordinates are valid.
- * PBRT3 mode generates the pixel's tables here; PIXEL mode only hashes
- * the pixel.  As in pbrt-v3, the dimension counters are not reset here. */
+/* Begin pixel (x, y) at sample 0; resets the array cursors.  Any int32
+ * coordinates are valid.  PBRT3 mode generates the pixel's tables here
+ * and, as pbrt-v3, does not reset the dimension counters (a sampler left
+ * without its last zt_start_next_sample carries them into the next
+ * pixel); PIXEL mode only hashes the pixel and resets them. */
 ZT_API zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y);
 
 /* Move to the next sample; resets both dimension counters and the array

@@ -176,7 +176,11 @@ zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y)
     s->px = x;
     s->py = y;
     s->index = 0;
-    /* As pbrt-v3: the dimension counters carry over; cursors reset. */
+    /* PBRT3, as pbrt-v3: the dimension counters carry over (a stream
+     * quirk kept for bit compatibility).  PIXEL: a pixel never depends on
+     * the calls made for the one before, so they start again. */
+    if (s->mode == &zt_mode_pixel)
+        s->dim[0] = s->dim[1] = 0;
     s->cursor[0] = s->cursor[1] = 0;
     s->mode->start_pixel(s);
     return done(s, ZT_OK);

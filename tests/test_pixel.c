@@ -400,8 +400,31 @@ static void test_memory(void)
 #endif
 }
 
+/* A pixel does not depend on the calls made for the one before: a
+ * sampler left mid-sample (no final zt_start_next_sample) starts the next
+ * pixel at dimension 0 (PBRT3 mode keeps pbrt-v3's carry-over instead). */
+static void test_start_pixel_resets_dimensions(void)
+{
+    zt_sampler *a = make(4, ZT_SCRAMBLE_OWEN, 5, 0), *b = make(4, ZT_SCRAMBLE_OWEN, 5, 0);
+    zt_float2 u, v;
+    zt_start_pixel(a, 0, 0);
+    (void)zt_get_2d(a);
+    (void)zt_get_2d(a);
+    (void)zt_get_1d(a);
+    zt_start_pixel(a, 1, 0);
+    zt_start_pixel(b, 1, 0);
+    u = zt_get_2d(a);
+    v = zt_get_2d(b);
+    CHECK(float_bits(u.x) == float_bits(v.x) && float_bits(u.y) == float_bits(v.y),
+          "after a half-used pixel, the next starts at dimension 0");
+    CHECK(float_bits(zt_get_1d(a)) == float_bits(zt_get_1d(b)), "1D too");
+    zt_sampler_destroy(a);
+    zt_sampler_destroy(b);
+}
+
 int main(void)
 {
+    test_start_pixel_resets_dimensions();
     test_nets_on_floats();
     test_rounding_case();
     test_arrays();
