@@ -14,6 +14,8 @@
 
 BENCH_OPT  ?= -O3
 BENCH_PY   ?= python3
+# more report.py arguments, e.g. BENCH_REPORT_ARGS="--commit abc123"
+BENCH_REPORT_ARGS ?=
 BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/error.c \
               tools/scene.c tools/render.c
 BENCH_HDR  := bench/bench.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
@@ -22,7 +24,7 @@ BENCH_TESTS := $(B)/bench/test_bench_integrands $(B)/bench/test_bench_fit
 BENCH_FLAGS = $(ZT_CFLAGS) $(BENCH_OPT)
 BENCH_ARGS  = --bin $(BENCH_BIN) --lib $(B)/libzerotwo.so --cc "$(CC)" \
               --cflags "$(BENCH_FLAGS)" --build make \
-              --libflags "$(ZT_CFLAGS) -fPIC -fvisibility=hidden"
+              --libflags "$(ZT_CFLAGS) -fPIC -fvisibility=hidden" $(BENCH_REPORT_ARGS)
 
 $(BENCH_BIN): $(BENCH_SRC) $(BENCH_HDR) $(STATIC) | $(B)/bench
 	$(CC) $(BENCH_FLAGS) -Ibench -Itools $(BENCH_SRC) -o $@ $(STATIC) -lm $(ZT_LDFLAGS)

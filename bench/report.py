@@ -74,7 +74,11 @@ COMMIT = ""
 def git_commit():
     if COMMIT:
         return COMMIT
-    rev = first_line(["git", "-C", ROOT, "rev-parse", "--short=12", "HEAD"])
+    out = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short=12", "HEAD"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        return "unknown (not a git tree; pass --commit)"
+    rev = out.stdout.strip()
     dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--",
                             "lib", "include", "bench", "tools"],
                            capture_output=True, text=True).stdout.strip()
