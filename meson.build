@@ -2,9 +2,10 @@
 project('zerotwo', 'c',
   version : '1.0.0',
   license : 'MIT',
-  meson_version : '>= 0.60',
+  meson_version : '>= 0.61',
   default_options : ['c_std=c99', 'warning_level=3', 'werror=true',
-                     'buildtype=debugoptimized', 'b_ndebug=false'])
+                     'buildtype=debugoptimized', 'b_ndebug=false',
+                     'libdir=lib'])
 
 fs = import('fs')
 cc = meson.get_compiler('c')

@@ -11,12 +11,12 @@ what=${1:-all}
 apt_pkgs="gcc g++ make pkg-config meson ninja-build"
 py_pkgs=""
 case $what in
-test)  apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc abigail-tools valgrind libopenexr-dev libpng-dev"
+test)  apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
        py_pkgs="pytest numpy" ;;
 demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev" ;;
 bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev"
        py_pkgs="numpy scipy matplotlib" ;;
-all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc abigail-tools valgrind libopenexr-dev libpng-dev"
+all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
        py_pkgs="pytest numpy scipy matplotlib" ;;
 *) echo "usage: $0 [test|demo|bench|all]" >&2; exit 2 ;;
 esac
