@@ -19,6 +19,9 @@ repetitions, ratio = zerotwo median / baseline median; target <= 0.5):
                      (get_2d twice per sample, a Python loop): what a
                      renderer written in Python pays; time per pixel
 
+The two sides of a comparison are timed alternately, one repetition each
+in turn, so that a change in the machine's load hits both alike.
+
 Neither side uses BLAS (scipy's Sobol is Cython, single-threaded), so
 OPENBLAS_NUM_THREADS / OMP_NUM_THREADS do not matter; the header prints
 them.  --quick: 3 repetitions, 2^16 points, 32 pixels (for CI: no timing
@@ -38,25 +41,30 @@ COLUMNS = ["benchmark", "zerotwo_median_s", "zerotwo_min_s", "zerotwo_max_s",
            "baseline_median_s", "baseline_min_s", "baseline_max_s", "ratio"]
 
 
-def measure(fn, reps, per=1):
-    """`reps` timings of fn() (after one warm-up call), each divided by
-    `per`; the garbage collector is off while timing, as in timeit."""
-    fn()
-    out = []
+def measure(zt_fn, base_fn, reps, per=1):
+    """`reps` timings each of zt_fn() and base_fn(), interleaved (so that
+    a change in the machine's load hits both sides alike), after one
+    warm-up call of each, each divided by `per`; the garbage collector is
+    off while timing, as in timeit."""
+    zt_fn()
+    base_fn()
+    zt, base = [], []
     was = gc.isenabled()
     gc.disable()
     try:
         for _ in range(reps):
-            t0 = time.perf_counter()
-            fn()
-            out.append((time.perf_counter() - t0) / per)
+            for fn, out in ((zt_fn, zt), (base_fn, base)):
+                t0 = time.perf_counter()
+                fn()
+                out.append((time.perf_counter() - t0) / per)
     finally:
         if was:
             gc.enable()
-    return out
+    return zt, base
 
 
-def row(name, zt, base):
+def row(name, times):
+    zt, base = times
     zm, bm = statistics.median(zt), statistics.median(base)
     return {"benchmark": name,
             "zerotwo_median_s": zm, "zerotwo_min_s": min(zt), "zerotwo_max_s": max(zt),
@@ -110,17 +118,15 @@ def main():
         base_seed[0] += 1
         return qmc.Sobol(d=2, scramble=True, seed=base_seed[0]).random_base2(m)
 
-    scipy_times = measure(scipy_2d, reps)
     owen_seed = [0]
 
     def zt_owen():
         owen_seed[0] += 1
         return zerotwo.sobol02_owen(n, owen_seed[0])
 
-    rows.append(row("sobol02_owen_2^%d" % m, measure(zt_owen, reps), scipy_times))
-    rows.append(row("sobol02_2^%d" % m,
-                    measure(lambda: zerotwo.sobol02(n, 0x9E3779B9, 0x7F4A7C15), reps),
-                    scipy_times))
+    rows.append(row("sobol02_owen_2^%d" % m, measure(zt_owen, scipy_2d, reps)))
+    rows.append(row("sobol02_2^%d" % m, measure(
+        lambda: zerotwo.sobol02(n, 0x9E3779B9, 0x7F4A7C15), scipy_2d, reps)))
 
     sampler = zerotwo.Sampler(spp=spp, seed=1)
 
@@ -145,10 +151,9 @@ def main():
         for k in range(pixels):
             qmc.Sobol(d=4, scramble=True, seed=k).random_base2(6)
 
-    scipy_pix = measure(scipy_pixels, reps, pixels)
-    rows.append(row("pixel_%dspp_4d" % spp, measure(zt_pixels, reps, pixels), scipy_pix))
+    rows.append(row("pixel_%dspp_4d" % spp, measure(zt_pixels, scipy_pixels, reps, pixels)))
     rows.append(row("pixel_%dspp_4d_per_call" % spp,
-                    measure(zt_pixels_per_call, reps, pixels), scipy_pix))
+                    measure(zt_pixels_per_call, scipy_pixels, reps, pixels)))
     sampler.close()
 
     print()
