@@ -4,7 +4,6 @@ import ctypes
 import ctypes.util
 import os
 import shutil
-import subprocess
 
 import pytest
 

@@ -274,11 +274,9 @@ def _check_round(result, func, args):
 
 
 def _check_none(result, func, args):
+    """No failure value (void, last_error, or strings never NULL by
+    contract, decoded by the caller)."""
     return result
-
-
-def _check_string(result, func, args):
-    return result  # never NULL by contract; decoded by the caller
 
 
 _u32, _i32, _i64, _u64 = ctypes.c_uint32, ctypes.c_int32, ctypes.c_int64, ctypes.c_uint64
@@ -289,8 +287,8 @@ _status = ctypes.c_int32  # zt_status
 # lib/zerotwo.map (tests/python/test_capi.py holds the two together).
 DECLARATIONS = {
     "zt_version": (ctypes.c_uint, [], _check_none),
-    "zt_version_string": (ctypes.c_char_p, [], _check_string),
-    "zt_status_string": (ctypes.c_char_p, [_status], _check_string),
+    "zt_version_string": (ctypes.c_char_p, [], _check_none),
+    "zt_status_string": (ctypes.c_char_p, [_status], _check_none),
     "zt_options_init": (None, [ctypes.POINTER(ZtOptions)], _check_none),
     "zt_sampler_create": (_status, [ctypes.POINTER(ZtOptions), ctypes.POINTER(_S)], _check_status),
     "zt_sampler_clone": (_status, [_S, _u64, ctypes.POINTER(_S)], _check_status),
