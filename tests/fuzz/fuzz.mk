@@ -27,8 +27,12 @@ FUZZ_CFLAGS   = -std=c99 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off \
   -fno-sanitize-recover=all -Iinclude -Ilib
 # libFuzzer: bounded input, memory and time per input; stop on the first
 # finding and leave the reproducer in $(FUZZ_B)/.
-FUZZ_ARGS     = -max_len=2048 -rss_limit_mb=2048 -timeout=10 \
+FUZZ_ARGS     = -rss_limit_mb=2048 -timeout=10 \
   -artifact_prefix=$(FUZZ_B)/ -print_final_stats=1
+# Longer programs when fuzzing by hand; CI keeps them short to run 10^6
+# executions in a few minutes.
+FUZZ_MAX_LEN    ?= 2048
+FUZZ_CI_MAX_LEN ?= 512
 VALGRIND      = valgrind -q --error-exitcode=1 --leak-check=full \
   --errors-for-leak-kinds=definite,indirect
 VG_DRV        := $(B)/tests/vg-pbrt3_stream
@@ -44,13 +48,13 @@ $(FUZZ_BIN): $(FUZZ_SRC) $(LIB_SRC) $(LIB_HDR) | $(FUZZ_B)
 
 fuzz: $(FUZZ_BIN)
 	mkdir -p $(FUZZ_B)/corpus
-	$(FUZZ_BIN) $(FUZZ_ARGS) -max_total_time=$(FUZZ_SECONDS) \
+	$(FUZZ_BIN) $(FUZZ_ARGS) -max_len=$(FUZZ_MAX_LEN) -max_total_time=$(FUZZ_SECONDS) \
 	  $(FUZZ_B)/corpus $(FUZZ_CORPUS)
 
 # A fresh scratch corpus each time: the committed one is only read.
 fuzz-ci: $(FUZZ_BIN)
 	rm -rf $(FUZZ_B)/ci-corpus && mkdir -p $(FUZZ_B)/ci-corpus
-	$(FUZZ_BIN) $(FUZZ_ARGS) -runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED) \
+	$(FUZZ_BIN) $(FUZZ_ARGS) -max_len=$(FUZZ_CI_MAX_LEN) -runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED) \
 	  $(FUZZ_B)/ci-corpus $(FUZZ_CORPUS)
 	rm -rf $(FUZZ_B)/ci-corpus
 

@@ -569,6 +569,10 @@ static void op_start_pixel(world *w, reader *r)
     m->py = y;
     m->index = 0;
     m->cursor[0] = m->cursor[1] = 0;
+    /* PBRT3 carries the dimension counters into the next pixel, as
+     * pbrt-v3; PIXEL resets them (zerotwo.h, zt_start_pixel). */
+    if (m->mode == ZT_MODE_PIXEL)
+        m->dim[0] = m->dim[1] = 0;
     drop_bulk(m);
 }
 
@@ -1004,10 +1008,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     reader r;
     world w;
     int ops = 0;
+    /* ZT_FUZZ_TRACE=1: print each call of the program (for reproducers) */
+    int trace = getenv("ZT_FUZZ_TRACE") != NULL;
     memset(&w, 0, sizeof w);
     r.p = data;
     r.n = size;
     op_create(&w, &r);
+    if (trace)
+        fprintf(stderr, "create: %s mode %d scramble %d spp %lld seed %llx flags %u\n",
+                w.a ? "ok" : "failed", (int)w.m.mode, (int)w.m.scramble, (long long)w.m.spp,
+                (unsigned long long)w.m.seed, w.m.flags);
     while (r.n > 0 && ops++ < 512 && w.work < BUDGET) {
         uint8_t op = u8(&r);
         const char *name = "op";
@@ -1037,6 +1047,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         default: op_create(&w, &r); name = "destroy+create"; break;
         }
         check_last(&w, name);
+        if (trace)
+            fprintf(stderr, "op %-16s -> last %d  [pixel (%d, %d) index %lld dims %d/%d]\n", name,
+                    w.m.last, (int)w.m.px, (int)w.m.py, (long long)w.m.index, (int)w.m.dim[0],
+                    (int)w.m.dim[1]);
     }
     drop_pair(&w);
     return 0;
