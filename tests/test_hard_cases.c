@@ -339,25 +339,21 @@ static void test_array_limits(void)
         CHECK_STATUS(zt_request_1d_array(s, 0), ZT_OK);
         zt_sampler_destroy(s);
     }
-    /* PBRT3, spp 2^16: n = 2^15 is 2^31 (16 GiB of 2D points: may be
-     * OUT_OF_MEMORY), 2^16 one past */
+    /* PBRT3 one past at other shapes.  (An accepted 2^31-value array is
+     * 8 GiB or more, and meson's MALLOC_PERTURB_ would touch all of it:
+     * the limit itself is taken above with n = 0, which stores nothing.) */
     s = make_pbrt3_bare((int64_t)1 << 16);
     if (s) {
-        zt_status st;
-        CHECK_STATUS(zt_request_2d_array(s, 1 << 16), ZT_ERR_TOO_LARGE);
-        st = zt_request_2d_array(s, 1 << 15);
-        CHECK(st == ZT_OK || st == ZT_ERR_OUT_OF_MEMORY, "2^16 * 2^15 accepted: %s",
-              zt_status_string(st));
+        CHECK_STATUS(zt_request_2d_array(s, 1 << 16), ZT_ERR_TOO_LARGE); /* 2^32 */
+        CHECK_STATUS(zt_request_1d_array(s, (1 << 15) + 1), ZT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(zt_request_1d_array(s, 1 << 4), ZT_OK);
         zt_sampler_destroy(s);
     }
-    /* PBRT3, spp 2^30: n = 2 is the limit (8 GiB: may be OUT_OF_MEMORY), 4 past */
     s = make_pbrt3_bare((int64_t)1 << 30);
     if (s) {
-        zt_status st;
         CHECK_STATUS(zt_request_1d_array(s, 4), ZT_ERR_TOO_LARGE); /* 2^32 */
-        st = zt_request_1d_array(s, 2);
-        CHECK(st == ZT_OK || st == ZT_ERR_OUT_OF_MEMORY, "2^30 * 2 accepted: %s",
-              zt_status_string(st));
+        CHECK_STATUS(zt_request_2d_array(s, 1 << 30), ZT_ERR_TOO_LARGE);
+        CHECK_STATUS(zt_request_2d_array(s, 0), ZT_OK);
         zt_sampler_destroy(s);
     }
 }
