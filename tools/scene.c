@@ -59,10 +59,10 @@ void scene_default(zt_scene *sc, int width, int height)
 
     sc->width = width;
     sc->height = height;
-    /* Below the occluder's height (camera rays go down, so they never
-       reach the occluder or the light), looking at the shadow. */
-    sc->cam_pos = v3(1.2, -3.4, 1.9);
-    target = v3(0.25, 0.5, 0.0);
+    /* Below the occluder's height, so camera rays (which all go down)
+       never reach the occluder or the light; looking at the shadow. */
+    sc->cam_pos = v3(0.9, -2.2, 0.95);
+    target = v3(0.3, 0.15, 0.0);
     sc->cam_forward = v3_norm(v3_sub(target, sc->cam_pos));
     sc->cam_right = v3_norm(v3_cross(sc->cam_forward, world_up));
     sc->cam_up = v3_cross(sc->cam_right, sc->cam_forward);
@@ -71,13 +71,13 @@ void scene_default(zt_scene *sc, int width, int height)
     sc->albedo = 0.8;
     sc->light_cx = 0.0;
     sc->light_cy = 0.0;
-    sc->light_z = 4.0;
+    sc->light_z = 5.0;
     sc->light_side = 1.2;
-    sc->light_le = 40.0;
+    sc->light_le = 60.0;
     sc->occ_cx = 0.2;
     sc->occ_cy = 0.1;
-    sc->occ_z = 2.0;
-    sc->occ_side = 0.9;
+    sc->occ_z = 1.0;
+    sc->occ_side = 0.5;
     sc->occ_angle = 30.0 * SCENE_PI / 180.0;
     scene_update(sc);
 }
