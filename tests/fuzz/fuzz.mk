@@ -78,3 +78,16 @@ VG_TESTS := $(foreach t,$(TEST_BIN),"$(VALGRIND) $(t)") \
 
 check-valgrind: $(TEST_BIN) $(TEST_DRV) $(VG_DRV) $(FUZZ_REPLAY)
 	@sh tests/runner.sh $(VG_TESTS)
+
+# The C tests under ASan + UBSan built by clang, in a directory of their
+# own (check-sanitize's is fixed to build-make-san, so a second run there
+# with CC=clang would only rerun the gcc objects).
+SAN_CLANG_B ?= build-make-san-clang
+.PHONY: check-sanitize-clang
+check-sanitize-clang:
+	ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1 \
+	UBSAN_OPTIONS=print_stacktrace=1 \
+	$(MAKE) B=$(SAN_CLANG_B) CC=clang OPT=-O1 \
+	  EXTRA_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  EXTRA_LDFLAGS="-fsanitize=address,undefined" check-c
+CLEAN_DIRS += $(SAN_CLANG_B)
