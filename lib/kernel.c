@@ -22,6 +22,8 @@ void zt_fill_2d_scalar(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2
 #define ZT_AVX2 1
 #include <immintrin.h>
 
+#include "low3.h"
+
 #define ZT_TARGET_AVX2 __attribute__((target("avx2")))
 
 /* Bit reversal of eight words: each byte is reversed by two nibble table
@@ -60,19 +62,6 @@ static inline ZT_TARGET_AVX2 __m256i owen_rev_x8(__m256i x, uint32_t key)
     return x;
 }
 
-static inline ZT_TARGET_AVX2 __m256i index_x8(const zt_pattern *p, __m256i q)
-{
-    __m128i s;
-    if (!p->shuffle)
-        return q;
-    /* zt_index_perm: reverse(owen_rev(reverse(q << s))) >> s, s = 32 - bits
-     * (8 points fill at least 2^3 indices, so bits >= 3) */
-    s = _mm_cvtsi32_si128(32 - (int)p->bits);
-    q = _mm256_sll_epi32(q, s);
-    q = rev32x8(owen_rev_x8(rev32x8(q), p->k.perm));
-    return _mm256_srl_epi32(q, s);
-}
-
 static inline ZT_TARGET_AVX2 __m256i scramble_x8(int scramble, __m256i r, uint32_t key)
 {
     if (scramble == ZT_SCRAMBLE_OWEN)
@@ -82,15 +71,6 @@ static inline ZT_TARGET_AVX2 __m256i scramble_x8(int scramble, __m256i r, uint32
     return rev32x8(r);
 }
 
-static inline ZT_TARGET_AVX2 __m256i sobol1_rev_x8(__m256i i)
-{
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 1), _mm256_set1_epi32(0x55555555)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 2), _mm256_set1_epi32(0x33333333)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 4), _mm256_set1_epi32(0x0f0f0f0f)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 8), _mm256_set1_epi32(0x00ff00ff)));
-    return _mm256_xor_si256(i, _mm256_srli_epi32(i, 16));
-}
-
 /* zt_float_exact: (float)(v >> 8) * 2^-24; v >> 8 < 2^24 converts exactly. */
 static inline ZT_TARGET_AVX2 __m256 exact_x8(__m256i v)
 {
@@ -98,23 +78,47 @@ static inline ZT_TARGET_AVX2 __m256 exact_x8(__m256i v)
                          _mm256_set1_ps(0x1p-24f));
 }
 
-static inline ZT_TARGET_AVX2 __m256i lanes_from(uint32_t first)
+/*
+ * The sequence indices of the aligned batch first .. first + 7: the
+ * permutation maps it onto the aligned block high * 8 (one scalar hash
+ * per batch), and within it by one of the 128 nested 3-bit permutations
+ * (a table row).  j = (high << 3) | low[l].  The second Sobol' coordinate
+ * is linear over GF(2), so sobol1(j) = sobol1(high << 3) ^ sobol1(low[l]),
+ * the second part from a table too.  Needs first % 8 == 0, bits >= 3.
+ */
+typedef struct batch_index {
+    __m256i j, y; /* sequence index; its second coordinate, reversed */
+} batch_index;
+
+static inline ZT_TARGET_AVX2 batch_index index_x8(const zt_pattern *p, uint32_t first)
 {
-    return _mm256_add_epi32(_mm256_set1_epi32((int)first),
-                            _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    uint32_t hi = first >> 3, high = hi, f = 0;
+    batch_index r;
+    __m256i low, low_y;
+    if (p->shuffle) {
+        high = zt_owen_index(hi, p->k.perm, p->bits - 3u);
+        f = zt_low3_flips(p->k.perm, hi);
+    }
+    low = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_table[f]));
+    low_y = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_sobol1[f]));
+    r.j = _mm256_or_si256(_mm256_set1_epi32((int)(high << 3)), low);
+    r.y = _mm256_xor_si256(_mm256_set1_epi32((int)zt_sobol1_rev(high << 3)), low_y);
+    return r;
 }
 
 static inline ZT_TARGET_AVX2 void batch_1d(const zt_pattern *p, uint32_t first,
                                            float *o)
 {
-    __m256i j = index_x8(p, lanes_from(first));
-    _mm256_storeu_ps(o, exact_x8(scramble_x8(p->scramble, j, p->k.x)));
+    batch_index b = index_x8(p, first);
+    _mm256_storeu_ps(o, exact_x8(scramble_x8(p->scramble, b.j, p->k.x)));
 }
 
 static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base,
                                             uint32_t n, float *out)
 {
     uint32_t e = 0;
+    if (base % 8 != 0)
+        return 0; /* batches are aligned blocks (always so in PIXEL mode) */
     for (; e + 8 <= n; e += 8)
         batch_1d(p, base + e, out + e);
     return e;
@@ -123,9 +127,9 @@ static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base,
 static inline ZT_TARGET_AVX2 void batch_2d(const zt_pattern *p, uint32_t first,
                                            float *o)
 {
-    __m256i j = index_x8(p, lanes_from(first));
-    __m256 fx = exact_x8(scramble_x8(p->scramble, j, p->k.x));
-    __m256 fy = exact_x8(scramble_x8(p->scramble, sobol1_rev_x8(j), p->k.y));
+    batch_index b = index_x8(p, first);
+    __m256 fx = exact_x8(scramble_x8(p->scramble, b.j, p->k.x));
+    __m256 fy = exact_x8(scramble_x8(p->scramble, b.y, p->k.y));
     /* interleave: unpack within 128-bit halves, then regroup halves */
     __m256 lo = _mm256_unpacklo_ps(fx, fy); /* x0 y0 x1 y1 | x4 y4 x5 y5 */
     __m256 hi = _mm256_unpackhi_ps(fx, fy); /* x2 y2 x3 y3 | x6 y6 x7 y7 */
@@ -137,6 +141,8 @@ static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base,
                                             uint32_t n, zt_float2 *out)
 {
     uint32_t e = 0;
+    if (base % 8 != 0)
+        return 0; /* batches are aligned blocks (always so in PIXEL mode) */
     for (; e + 8 <= n; e += 8)
         batch_2d(p, base + e, &out[e].x);
     return e;

@@ -44,17 +44,54 @@ static inline uint32_t zt_owen32(uint32_t v, uint32_t key)
     return zt_reverse32(zt_owen_rev(zt_reverse32(v), key));
 }
 
-/* Nested uniform permutation of the indices [0, 2^bits): bit b of the
- * result is i's bit b flipped by a function of i's bits above b, so every
- * aligned block of 2^m indices maps onto an aligned block of 2^m indices
- * (Burley 2020's "shuffle" of the sample order).  0 <= bits <= 32. */
-static inline uint32_t zt_index_perm(uint32_t i, uint32_t key, unsigned bits)
+/* Owen's nested permutation of the indices [0, 2^bits) by the hash:
+ * bit b of the result is i's bit b flipped by a function of i's bits
+ * above b.  0 <= bits <= 32. */
+static inline uint32_t zt_owen_index(uint32_t i, uint32_t key, unsigned bits)
 {
     if (bits == 0)
         return 0;
     /* zt_owen32 flips bit b by the bits above b only; shifting the index
      * to the top makes the low (32 - bits) garbage bits fall off again. */
     return zt_owen32(i << (32u - bits), key) >> (32u - bits);
+}
+
+/* The nested permutation of the L <= 3 low bits of an index: level t
+ * (bit L-1-t) is flipped by bit (2^t - 1 + the t bits above it) of f.
+ * With L = 3 that is the 7 flip decisions of a 3-level binary tree. */
+static inline uint32_t zt_low3_perm(uint32_t l, uint32_t f, unsigned L)
+{
+    uint32_t out = 0;
+    unsigned t;
+    for (t = 0; t < L; ++t) {
+        unsigned bit = L - 1u - t;
+        unsigned node = (1u << t) - 1u + (l >> (L - t));
+        out |= (((l >> bit) ^ (f >> node)) & 1u) << bit;
+    }
+    return out;
+}
+
+/* The flip decisions of the low three levels below prefix hi. */
+static inline uint32_t zt_low3_flips(uint32_t key, uint32_t hi)
+{
+    return (uint32_t)zt_mix64(((uint64_t)key << 32) | hi) & 0x7fu;
+}
+
+/*
+ * The sample-order shuffle: a nested uniform permutation of [0, 2^bits)
+ * (Burley 2020's "shuffle"), so every aligned block of 2^m indices maps
+ * onto an aligned block of 2^m indices.  Built in two parts so that the
+ * eight indices of an aligned block share the expensive one:
+ *   the bits above the low L = min(bits, 3): zt_owen_index of i >> L;
+ *   the low L bits: zt_low3_perm with flips hashed from (key, i >> L).
+ * Each flip decision depends only on the bits above it, as nesting asks.
+ */
+static inline uint32_t zt_index_perm(uint32_t i, uint32_t key, unsigned bits)
+{
+    unsigned L = bits < 3u ? bits : 3u;
+    uint32_t hi = L < 32u ? i >> L : 0u; /* L <= 3 */
+    uint32_t high = zt_owen_index(hi, key, bits - L);
+    return (high << L) | zt_low3_perm(i & ((1u << L) - 1u), zt_low3_flips(key, hi), L);
 }
 
 /* Second Sobol' coordinate of index i, in the bit-reversed domain.  Its

@@ -205,8 +205,10 @@ static ZT_NOINLINE float get_1d_slow(zt_sampler *s, int32_t dim)
         c->pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
         c->keyed = 1;
     }
+    if (!s->sequential) /* random access: just this value */
+        return zt_pattern_1d(&c->pat, i);
     zt_fill_1d(&c->pat, base, block_count(s, base), c->v);
-    c->tag = i / ZT_BLOCK + 1u;
+    c->tag = zt_pixel_tag(s->index);
     return c->v[i % ZT_BLOCK];
 }
 
@@ -224,8 +226,10 @@ static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
         c->pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
         c->keyed = 1;
     }
+    if (!s->sequential) /* random access: just this value */
+        return zt_pattern_2d(&c->pat, i);
     zt_fill_2d(&c->pat, base, block_count(s, base), c->v);
-    c->tag = i / ZT_BLOCK + 1u;
+    c->tag = zt_pixel_tag(s->index);
     return c->v[i % ZT_BLOCK];
 }
 

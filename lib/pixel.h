@@ -8,11 +8,16 @@
 #include "internal.h"
 #include "kernel.h"
 
-/* zt_get_1d / zt_get_2d compute the dimensions below ZT_CACHE_DIMS in
- * aligned blocks of ZT_BLOCK samples (one AVX2 pass), so a pixel loop
- * pays the hashing once per 8 samples; any other value is computed alone.
- * The cache never changes a value: it only holds what the kernel gave. */
-enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 8 };
+/* In a pixel loop (samples reached by zt_start_pixel and
+ * zt_start_next_sample), zt_get_1d / zt_get_2d compute the dimensions
+ * below ZT_CACHE_DIMS in aligned blocks of ZT_BLOCK samples (AVX2
+ * batches whose latency overlaps), and serve the block's other samples
+ * from here: measured in bench/ (get_2d_pixel_loop), blocks of 8, 16, 32
+ * cost 10.1, 8.8, 8.5 ns per get on the benchmark machine.  A sample
+ * reached by zt_set_sample_number (random access, a progressive
+ * renderer's pass) computes only the values asked for.  The cache never
+ * changes a value: it only holds what the kernel gave. */
+enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32 };
 
 typedef struct slot1 {
     uint32_t tag;    /* block index + 1 held in v; 0: none */
@@ -39,12 +44,18 @@ typedef struct pixel_data {
     slot2 c2[ZT_CACHE_DIMS];
 } pixel_data;
 
+/* The cache tag of sample index (index < 2^31). */
+static inline uint32_t zt_pixel_tag(int64_t index)
+{
+    return (uint32_t)(index / ZT_BLOCK) + 1u;
+}
+
+/* s->tag is zt_pixel_tag(s->index), kept by sampler.c. */
 static inline int zt_pixel_cached_1d(const zt_sampler *s, int32_t dim, float *v)
 {
     const pixel_data *p = (const pixel_data *)s->data;
-    uint32_t i = (uint32_t)s->index;
-    if (dim < ZT_CACHE_DIMS && p->c1[dim].tag == i / ZT_BLOCK + 1u) {
-        *v = p->c1[dim].v[i % ZT_BLOCK];
+    if (dim < ZT_CACHE_DIMS && p->c1[dim].tag == s->tag) {
+        *v = p->c1[dim].v[(uint32_t)s->index % ZT_BLOCK];
         return 1;
     }
     return 0;
@@ -53,9 +64,8 @@ static inline int zt_pixel_cached_1d(const zt_sampler *s, int32_t dim, float *v)
 static inline int zt_pixel_cached_2d(const zt_sampler *s, int32_t dim, zt_float2 *v)
 {
     const pixel_data *p = (const pixel_data *)s->data;
-    uint32_t i = (uint32_t)s->index;
-    if (dim < ZT_CACHE_DIMS && p->c2[dim].tag == i / ZT_BLOCK + 1u) {
-        *v = p->c2[dim].v[i % ZT_BLOCK];
+    if (dim < ZT_CACHE_DIMS && p->c2[dim].tag == s->tag) {
+        *v = p->c2[dim].v[(uint32_t)s->index % ZT_BLOCK];
         return 1;
     }
     return 0;

@@ -20,6 +20,14 @@ static zt_status done(zt_sampler *s, zt_status st)
     return st;
 }
 
+/* Move to sample index (>= 0) of a started pixel. */
+static void set_index(zt_sampler *s, int64_t index)
+{
+    s->index = index;
+    s->ready = index < s->opt.samples_per_pixel;
+    s->tag = s->ready ? zt_pixel_tag(index) : 0u;
+}
+
 static void free_generic(zt_sampler *s)
 {
     free(s->array_size[0]);
@@ -175,7 +183,8 @@ zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y)
     s->started = 1;
     s->px = x;
     s->py = y;
-    s->index = 0;
+    s->sequential = 1;
+    set_index(s, 0);
     /* PBRT3, as pbrt-v3: the dimension counters carry over (a stream
      * quirk kept for bit compatibility).  PIXEL: a pixel never depends on
      * the calls made for the one before, so they start again. */
@@ -202,10 +211,11 @@ int zt_start_next_sample(zt_sampler *s)
         return 0;
     }
     reset_sample(s);
+    s->sequential = 1;
     if (s->index < s->opt.samples_per_pixel)
-        ++s->index;
+        set_index(s, s->index + 1);
     done(s, ZT_OK);
-    return s->index < s->opt.samples_per_pixel;
+    return s->ready;
 }
 
 int zt_set_sample_number(zt_sampler *s, int64_t index)
@@ -221,15 +231,16 @@ int zt_set_sample_number(zt_sampler *s, int64_t index)
         return 0;
     }
     reset_sample(s);
-    s->index = index;
+    s->sequential = 0;
+    set_index(s, index);
     done(s, ZT_OK);
-    return index < s->opt.samples_per_pixel;
+    return s->ready;
 }
 
 /* A get is valid inside a sample of a started pixel. */
 static int in_sample(zt_sampler *s)
 {
-    if (!s->started || s->index >= s->opt.samples_per_pixel) {
+    if (!s->ready) { /* before zt_start_pixel, or past the last sample */
         s->last_error = ZT_ERR_BAD_STATE;
         return 0;
     }

@@ -6,6 +6,7 @@
 #include "check.h"
 #include "kernel.h"
 #include "owen.h"
+#include "low3.h"
 
 static uint64_t rng_state = 0x243f6a8885a308d3ULL;
 static uint32_t next32(void)
@@ -81,8 +82,32 @@ static void test_index_perm_is_blockwise(void)
     }
 }
 
+/* The AVX2 batches read the 3-bit permutations from tables: every entry
+ * must be the definition's. */
+static void test_low3_tables(void)
+{
+    uint32_t f, l;
+    int bad = 0, perm = 1;
+    for (f = 0; f < 128; ++f) {
+        unsigned seen = 0;
+        for (l = 0; l < 8; ++l) {
+            uint32_t v = zt_low3_perm(l, f, 3);
+            bad |= zt_low3_table[f][l] != v;
+            bad |= zt_low3_sobol1[f][l] != zt_sobol1_rev(v);
+            seen |= 1u << v;
+        }
+        perm &= seen == 0xffu;
+    }
+    CHECK(!bad, "the 3-bit tables equal zt_low3_perm and zt_sobol1_rev");
+    CHECK(perm, "each row is a permutation of 0..7");
+    /* flips decided only by the bits above: bit 2 flipped by f & 1 alone */
+    CHECK(zt_low3_perm(0, 1, 3) == 4 && zt_low3_perm(3, 1, 3) == 7, "root flip");
+    CHECK(zt_low3_perm(1, 0, 1) == 1 && zt_low3_perm(1, 1, 1) == 0, "one level");
+}
+
 int main(void)
 {
+    test_low3_tables();
     test_simd_equals_scalar();
     test_index_perm_is_blockwise();
     return check_report("test_kernel");
