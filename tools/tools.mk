@@ -1,0 +1,76 @@
+# tools/tools.mk - zt-pattern, zt-render, their tests and `make demo`
+# (included by the top Makefile).
+#
+# The tools need OpenEXR (its C core library only) and libpng, found with
+# pkg-config.  Without them `make` builds the rest and says so; `make
+# tools` and `make demo` run scripts/deps.sh, which installs them (as
+# root) or prints the exact command.  scene.c and render.c need only
+# libzerotwo and libm: their tests always run.
+
+PKG_CONFIG ?= pkg-config
+TOOLS_HAVE_DEPS := $(shell $(PKG_CONFIG) --exists OpenEXR libpng 2>/dev/null && echo yes)
+# OpenEXR's headers use anonymous unions: include them as system headers
+# so that -Wpedantic -Werror stays on for our code.
+TOOLS_DEP_CFLAGS := $(patsubst -I%,-isystem %,$(shell $(PKG_CONFIG) --cflags OpenEXR libpng 2>/dev/null))
+TOOLS_EXR_SUFFIX := $(shell $(PKG_CONFIG) --variable=libsuffix OpenEXR 2>/dev/null)
+TOOLS_DEP_LIBS := -L$(shell $(PKG_CONFIG) --variable=libdir OpenEXR 2>/dev/null) \
+  -lOpenEXRCore$(TOOLS_EXR_SUFFIX) $(shell $(PKG_CONFIG) --libs libpng 2>/dev/null)
+
+TOOLS_BIN := $(B)/tools/zt-pattern $(B)/tools/zt-render
+TOOLS_CORE_TESTS := $(B)/tools/test_scene $(B)/tools/test_render
+TOOLS_DEP_TESTS := $(B)/tools/test_imageio
+
+$(B)/tools/scene.o: tools/scene.c tools/scene.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) -c $< -o $@
+$(B)/tools/render.o: tools/render.c tools/render.h tools/scene.h include/zerotwo.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) -c $< -o $@
+$(B)/tools/imageio.o: tools/imageio.c tools/imageio.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) $(TOOLS_DEP_CFLAGS) -c $< -o $@
+$(B)/tools/zt-render.o: tools/zt-render.c tools/imageio.h tools/render.h tools/scene.h include/zerotwo.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) -c $< -o $@
+$(B)/tools/zt-pattern.o: tools/zt-pattern.c tools/imageio.h include/zerotwo.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) -c $< -o $@
+
+$(B)/tools/zt-render: $(B)/tools/zt-render.o $(B)/tools/imageio.o $(B)/tools/render.o $(B)/tools/scene.o $(STATIC)
+	$(CC) $(ZT_CFLAGS) -o $@ $(filter %.o,$^) $(STATIC) $(TOOLS_DEP_LIBS) -lm $(ZT_LDFLAGS)
+$(B)/tools/zt-pattern: $(B)/tools/zt-pattern.o $(B)/tools/imageio.o $(STATIC)
+	$(CC) $(ZT_CFLAGS) -o $@ $(filter %.o,$^) $(STATIC) $(TOOLS_DEP_LIBS) -lm $(ZT_LDFLAGS)
+
+$(B)/tools/test_scene: tools/tests/test_scene.c $(B)/tools/scene.o tests/check.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) $< -o $@ $(B)/tools/scene.o -lm $(ZT_LDFLAGS)
+$(B)/tools/test_render: tools/tests/test_render.c $(B)/tools/render.o $(B)/tools/scene.o $(STATIC) tests/check.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) $< -o $@ $(B)/tools/render.o $(B)/tools/scene.o $(STATIC) -lm $(ZT_LDFLAGS)
+$(B)/tools/test_imageio: tools/tests/test_imageio.c $(B)/tools/imageio.o tests/check.h | $(B)/tools
+	$(CC) $(ZT_CFLAGS) $< -o $@ $(B)/tools/imageio.o $(TOOLS_DEP_LIBS) -lm $(ZT_LDFLAGS)
+
+CHECK_DEPS  += $(TOOLS_CORE_TESTS)
+CHECK_TESTS += $(TOOLS_CORE_TESTS)
+ifeq ($(TOOLS_HAVE_DEPS),yes)
+ALL_TARGETS += $(TOOLS_BIN)
+CHECK_DEPS  += $(TOOLS_BIN) $(TOOLS_DEP_TESTS)
+CHECK_TESTS += "$(B)/tools/test_imageio $(B)/tools" "sh tools/tests/cli.sh $(B)/tools"
+endif
+
+.PHONY: tools demo install-tools tools-deps-note
+ifeq ($(TOOLS_HAVE_DEPS),yes)
+tools: $(TOOLS_BIN)
+else
+# Says what is missing and how to install it (installs it as root), then
+# asks for a re-run: pkg-config was asked when make started.
+tools:
+	@sh scripts/deps.sh demo && \
+	  { echo "tools: dependencies installed; run make again" >&2; exit 1; }
+endif
+
+# Renders the demo scene with every sampler at several spp into out/.
+demo:
+	@B="$(B)" MAKE="$(MAKE)" CC="$(CC)" sh scripts/demo.sh
+
+INSTALL_TARGETS += install-tools
+install-tools: $(if $(TOOLS_HAVE_DEPS),$(TOOLS_BIN))
+	@if [ "$(TOOLS_HAVE_DEPS)" = yes ]; then \
+	  install -d $(DESTDIR)$(BINDIR) && \
+	  install -m 755 $(TOOLS_BIN) $(DESTDIR)$(BINDIR)/ ; \
+	else \
+	  echo "install-tools: zt-pattern and zt-render not built (OpenEXR or libpng missing; sh scripts/deps.sh demo)" >&2; \
+	fi
