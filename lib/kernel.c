@@ -18,6 +18,17 @@ void zt_fill_2d_scalar(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2
         out[e] = zt_pattern_2d(p, base + e);
 }
 
+void zt_fill_2d_split_scalar(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                             float *ys)
+{
+    uint32_t e;
+    for (e = 0; e < n; ++e) {
+        zt_float2 v = zt_pattern_2d(p, base + e);
+        xs[e] = v.x;
+        ys[e] = v.y;
+    }
+}
+
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define ZT_AVX2 1
 #include <immintrin.h>
@@ -137,6 +148,27 @@ static inline ZT_TARGET_AVX2 void batch_2d(const zt_pattern *p, uint32_t first,
     _mm256_storeu_ps(o + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
 }
 
+/* The same eight points with x and y to separate arrays (the sampler's
+ * block cache): no interleaving shuffles. */
+static inline ZT_TARGET_AVX2 void batch_2d_split(const zt_pattern *p, uint32_t first,
+                                                 float *xs, float *ys)
+{
+    batch_index b = index_x8(p, first);
+    _mm256_storeu_ps(xs, exact_x8(scramble_x8(p->scramble, b.j, p->k.x)));
+    _mm256_storeu_ps(ys, exact_x8(scramble_x8(p->scramble, b.y, p->k.y)));
+}
+
+static ZT_TARGET_AVX2 uint32_t fill_2d_split_avx2(const zt_pattern *p, uint32_t base,
+                                                  uint32_t n, float *xs, float *ys)
+{
+    uint32_t e = 0;
+    if (base % 8 != 0)
+        return 0;
+    for (; e + 8 <= n; e += 8)
+        batch_2d_split(p, base + e, xs + e, ys + e);
+    return e;
+}
+
 static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base,
                                             uint32_t n, zt_float2 *out)
 {
@@ -172,6 +204,17 @@ int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *o
     zt_fill_2d_scalar(p, base + done, n - done, out + done);
     return 1;
 }
+
+int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                          float *ys)
+{
+    uint32_t done;
+    if (!have_avx2())
+        return 0;
+    done = fill_2d_split_avx2(p, base, n, xs, ys);
+    zt_fill_2d_split_scalar(p, base + done, n - done, xs + done, ys + done);
+    return 1;
+}
 #else
 int zt_fill_1d_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *out)
 {
@@ -182,6 +225,13 @@ int zt_fill_1d_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *out)
 int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out)
 {
     (void)p, (void)base, (void)n, (void)out;
+    return 0;
+}
+
+int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                          float *ys)
+{
+    (void)p, (void)base, (void)n, (void)xs, (void)ys;
     return 0;
 }
 #endif
@@ -196,4 +246,11 @@ void zt_fill_2d(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out)
 {
     if (n < 8 || !zt_fill_2d_simd(p, base, n, out))
         zt_fill_2d_scalar(p, base, n, out);
+}
+
+void zt_fill_2d_split(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                      float *ys)
+{
+    if (n < 8 || !zt_fill_2d_split_simd(p, base, n, xs, ys))
+        zt_fill_2d_split_scalar(p, base, n, xs, ys);
 }

@@ -68,11 +68,19 @@ static inline zt_float2 zt_pattern_2d(const zt_pattern *p, uint32_t q)
 void zt_fill_1d(const zt_pattern *p, uint32_t base, uint32_t n, float *out);
 void zt_fill_2d(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out);
 
+/* The same with x and y written to separate arrays. */
+void zt_fill_2d_split(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                      float *ys);
+
 /* The two implementations behind the fills, for the tests that prove they
  * agree.  zt_fill_*_simd return 0 (and write nothing) without AVX2. */
 void zt_fill_1d_scalar(const zt_pattern *p, uint32_t base, uint32_t n, float *out);
 void zt_fill_2d_scalar(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out);
 int zt_fill_1d_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *out);
 int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out);
+void zt_fill_2d_split_scalar(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                             float *ys);
+int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
+                          float *ys);
 
 #endif

@@ -217,6 +217,7 @@ static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
     pixel_data *p = (pixel_data *)s->data;
     uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
     slot2 *c;
+    zt_float2 v;
     if (dim >= ZT_CACHE_DIMS) {
         zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
         return zt_pattern_2d(&pat, i);
@@ -228,9 +229,11 @@ static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
     }
     if (!s->sequential) /* random access: just this value */
         return zt_pattern_2d(&c->pat, i);
-    zt_fill_2d(&c->pat, base, block_count(s, base), c->v);
+    zt_fill_2d_split(&c->pat, base, block_count(s, base), c->x, c->y);
     c->tag = zt_pixel_tag(s->index);
-    return c->v[i % ZT_BLOCK];
+    v.x = c->x[i % ZT_BLOCK];
+    v.y = c->y[i % ZT_BLOCK];
+    return v;
 }
 
 static float pixel_get_1d(zt_sampler *s, int32_t dim)

@@ -30,7 +30,7 @@ typedef struct slot2 {
     uint32_t tag;
     int keyed;
     zt_pattern pat;
-    zt_float2 v[ZT_BLOCK];
+    float x[ZT_BLOCK], y[ZT_BLOCK]; /* apart: the fill stores them as computed */
 } slot2;
 
 typedef struct pixel_data {
@@ -65,7 +65,9 @@ static inline int zt_pixel_cached_2d(const zt_sampler *s, int32_t dim, zt_float2
 {
     const pixel_data *p = (const pixel_data *)s->data;
     if (dim < ZT_CACHE_DIMS && p->c2[dim].tag == s->tag) {
-        *v = p->c2[dim].v[(uint32_t)s->index % ZT_BLOCK];
+        uint32_t e = (uint32_t)s->index % ZT_BLOCK;
+        v->x = p->c2[dim].x[e];
+        v->y = p->c2[dim].y[e];
         return 1;
     }
     return 0;
