@@ -237,18 +237,25 @@ static int fill_case(const bench_config *cfg, FILE *csv)
 #define LOOP_SPP 64
 #define LOOP_DIMS 4
 
+/* The loops store each pixel's points into a sample buffer, as a renderer
+ * does before it traces them, and keep one value per pixel.  (Summing
+ * every point into one accumulator would, in the zerotwo loop only, put
+ * a store-forwarding chain through memory into every call: the calling
+ * convention clobbers the register an inlined PCG32 loop keeps it in.) */
+static zt_float2 loop_buf[LOOP_SPP * LOOP_DIMS];
+
 static double get_2d_loop(zt_sampler *s, int pixels)
 {
     double acc = 0.0;
-    int i, d;
+    int i, d, k;
     for (i = 0; i < pixels; ++i) {
         zt_start_pixel(s, i & 255, i >> 8);
+        k = 0;
         do {
-            for (d = 0; d < LOOP_DIMS; ++d) {
-                zt_float2 p = zt_get_2d(s);
-                acc += p.x + p.y;
-            }
+            for (d = 0; d < LOOP_DIMS; ++d)
+                loop_buf[k++] = zt_get_2d(s);
         } while (zt_start_next_sample(s));
+        acc += loop_buf[(i * 37) & (LOOP_SPP * LOOP_DIMS - 1)].x;
     }
     return acc;
 }
@@ -257,12 +264,15 @@ static double pcg32_loop(plain_rng *rng, int pixels)
 {
     double acc = 0.0;
     int i, k;
-    for (i = 0; i < pixels; ++i)
+    for (i = 0; i < pixels; ++i) {
         for (k = 0; k < LOOP_SPP * LOOP_DIMS; ++k) {
-            float x = plain_uniform_float(rng);
-            float y = plain_uniform_float(rng);
-            acc += x + y;
+            zt_float2 p;
+            p.x = plain_uniform_float(rng);
+            p.y = plain_uniform_float(rng);
+            loop_buf[k] = p;
         }
+        acc += loop_buf[(i * 37) & (LOOP_SPP * LOOP_DIMS - 1)].x;
+    }
     return acc;
 }
 
@@ -271,14 +281,17 @@ static double pcg32_loop(plain_rng *rng, int pixels)
 static double plain_pixel_loop(plain_owned *o, int pixels)
 {
     double acc = 0.0;
-    int i, k, d;
+    int i, k, d, j;
     for (i = 0; i < pixels; ++i) {
         plain_start_pixel(&o->p);
+        j = 0;
         for (k = 0; k < LOOP_SPP; ++k)
             for (d = 0; d < LOOP_DIMS; ++d) {
                 const float *v = o->p.s2d + (size_t)2 * ((size_t)d * LOOP_SPP + k);
-                acc += v[0] + v[1];
+                loop_buf[j].x = v[0];
+                loop_buf[j++].y = v[1];
             }
+        acc += loop_buf[(i * 37) & (LOOP_SPP * LOOP_DIMS - 1)].x;
     }
     return acc;
 }

@@ -47,7 +47,9 @@ struct zt_sampler {
     int64_t index;  /* current sample */
     int ready;      /* started and index < spp: the gets may run */
     int sequential; /* reached by zt_start_pixel / zt_start_next_sample */
-    uint32_t tag;   /* PIXEL: index / ZT_BLOCK + 1, the cache tag of the sample */
+    uint32_t tag;   /* PIXEL: zt_pixel_tag(index), the sample's cache tag */
+    uint32_t slot;  /* PIXEL: zt_pixel_slot(index), its place in a block */
+    struct zt_cache *cache; /* PIXEL: the block cache (pixel.h); else NULL */
     int32_t dim[2]; /* 1D and 2D dimension counters */
     int32_t cursor[2];   /* 1D and 2D array cursors */
     int32_t n_arrays[2]; /* arrays requested */

@@ -86,6 +86,7 @@ static zt_status pixel_create(zt_sampler *s)
     p->seed_key = seed_key_of(s->opt.seed);
     p->spp_bits = zt_log2_pow2((uint64_t)s->opt.samples_per_pixel);
     s->data = p;
+    s->cache = &p->cache;
     return ZT_OK;
 }
 
@@ -138,6 +139,7 @@ static zt_status pixel_clone(const zt_sampler *src, zt_sampler *dst,
     }
     dst->opt.seed = seed;
     dst->data = q;
+    dst->cache = &q->cache;
     return ZT_OK;
 }
 
@@ -178,8 +180,8 @@ static void pixel_start_pixel(zt_sampler *s)
     int d;
     p->pixel_key = pixel_key_of(p->seed_key, s->px, s->py);
     for (d = 0; d < ZT_CACHE_DIMS; ++d) {
-        p->c1[d].tag = p->c2[d].tag = 0;
-        p->c1[d].keyed = p->c2[d].keyed = 0;
+        p->cache.tag1[d] = p->cache.tag2[d] = 0;
+        p->cache.keyed1[d] = p->cache.keyed2[d] = 0;
     }
 }
 
@@ -193,62 +195,53 @@ static void pixel_start_pixel(zt_sampler *s)
 
 static ZT_NOINLINE float get_1d_slow(zt_sampler *s, int32_t dim)
 {
-    pixel_data *p = (pixel_data *)s->data;
+    zt_cache *c = &((pixel_data *)s->data)->cache;
     uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
-    slot1 *c;
     if (dim >= ZT_CACHE_DIMS) {
         zt_pattern pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
         return zt_pattern_1d(&pat, i);
     }
-    c = &p->c1[dim];
-    if (!c->keyed) {
-        c->pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
-        c->keyed = 1;
+    if (!c->keyed1[dim]) {
+        c->pat1[dim] = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+        c->keyed1[dim] = 1;
     }
     if (!s->sequential) /* random access: just this value */
-        return zt_pattern_1d(&c->pat, i);
-    zt_fill_1d(&c->pat, base, block_count(s, base), c->v);
-    c->tag = zt_pixel_tag(s->index);
-    return c->v[i % ZT_BLOCK];
+        return zt_pattern_1d(&c->pat1[dim], i);
+    zt_fill_1d(&c->pat1[dim], base, block_count(s, base), c->v1[dim]);
+    c->tag1[dim] = s->tag;
+    return c->v1[dim][s->slot];
 }
 
 static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
 {
-    pixel_data *p = (pixel_data *)s->data;
+    zt_cache *c = &((pixel_data *)s->data)->cache;
     uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
-    slot2 *c;
     zt_float2 v;
     if (dim >= ZT_CACHE_DIMS) {
         zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
         return zt_pattern_2d(&pat, i);
     }
-    c = &p->c2[dim];
-    if (!c->keyed) {
-        c->pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
-        c->keyed = 1;
+    if (!c->keyed2[dim]) {
+        c->pat2[dim] = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+        c->keyed2[dim] = 1;
     }
     if (!s->sequential) /* random access: just this value */
-        return zt_pattern_2d(&c->pat, i);
-    zt_fill_2d_split(&c->pat, base, block_count(s, base), c->x, c->y);
-    c->tag = zt_pixel_tag(s->index);
-    v.x = c->x[i % ZT_BLOCK];
-    v.y = c->y[i % ZT_BLOCK];
+        return zt_pattern_2d(&c->pat2[dim], i);
+    zt_fill_2d_split(&c->pat2[dim], base, block_count(s, base), c->x2[dim], c->y2[dim]);
+    c->tag2[dim] = s->tag;
+    v.x = c->x2[dim][s->slot];
+    v.y = c->y2[dim][s->slot];
     return v;
 }
 
+/* A hit is served by sampler.c before it calls the mode. */
 static float pixel_get_1d(zt_sampler *s, int32_t dim)
 {
-    float v;
-    if (zt_pixel_cached_1d(s, dim, &v))
-        return v;
     return get_1d_slow(s, dim);
 }
 
 static zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
 {
-    zt_float2 v;
-    if (zt_pixel_cached_2d(s, dim, &v))
-        return v;
     return get_2d_slow(s, dim);
 }
 

@@ -1,7 +1,8 @@
 /* pixel.h - PIXEL mode's data, shared with sampler.c only for the inline
- * cache lookup of zt_get_1d / zt_get_2d (a hit then costs no call into the
- * mode; measured in bench/, the indirect call and its prologue were a
- * third of a get). */
+ * cache that zt_get_1d / zt_get_2d read inline (a hit then costs no call
+ * into the mode: measured in bench/, the indirect call and its prologue
+ * were a third of a get, and the instruction count of a hit is what
+ * bounds a pixel loop). */
 #ifndef ZT_PIXEL_H
 #define ZT_PIXEL_H
 
@@ -19,19 +20,16 @@
  * changes a value: it only holds what the kernel gave. */
 enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32 };
 
-typedef struct slot1 {
-    uint32_t tag;    /* block index + 1 held in v; 0: none */
-    int keyed;       /* pat is this pixel's */
-    zt_pattern pat;
-    float v[ZT_BLOCK];
-} slot1;
-
-typedef struct slot2 {
-    uint32_t tag;
-    int keyed;
-    zt_pattern pat;
-    float x[ZT_BLOCK], y[ZT_BLOCK]; /* apart: the fill stores them as computed */
-} slot2;
+/* Flat arrays, so that a hit is a few loads off the handle's cache
+ * pointer.  tag[d] is the block index + 1 held for dimension d (0: none);
+ * keyed[d] says pat[d] is the current pixel's. */
+typedef struct zt_cache {
+    uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
+    float v1[ZT_CACHE_DIMS][ZT_BLOCK];
+    float x2[ZT_CACHE_DIMS][ZT_BLOCK], y2[ZT_CACHE_DIMS][ZT_BLOCK];
+    zt_pattern pat1[ZT_CACHE_DIMS], pat2[ZT_CACHE_DIMS];
+    unsigned char keyed1[ZT_CACHE_DIMS], keyed2[ZT_CACHE_DIMS];
+} zt_cache;
 
 typedef struct pixel_data {
     uint64_t seed_key;  /* from the seed, once */
@@ -40,37 +38,19 @@ typedef struct pixel_data {
     int32_t cap[2];
     float **b1d;        /* per 1D array: one sample's n values */
     zt_float2 **b2d;
-    slot1 c1[ZT_CACHE_DIMS];
-    slot2 c2[ZT_CACHE_DIMS];
+    zt_cache cache;     /* s->cache points here */
 } pixel_data;
 
-/* The cache tag of sample index (index < 2^31). */
+/* The cache tag of sample index (0 <= index < 2^31), and its place in
+ * the block; sampler.c keeps both in the handle (tag, slot). */
 static inline uint32_t zt_pixel_tag(int64_t index)
 {
-    return (uint32_t)(index / ZT_BLOCK) + 1u;
+    return (uint32_t)((uint64_t)index / ZT_BLOCK) + 1u;
 }
 
-/* s->tag is zt_pixel_tag(s->index), kept by sampler.c. */
-static inline int zt_pixel_cached_1d(const zt_sampler *s, int32_t dim, float *v)
+static inline uint32_t zt_pixel_slot(int64_t index)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    if (dim < ZT_CACHE_DIMS && p->c1[dim].tag == s->tag) {
-        *v = p->c1[dim].v[(uint32_t)s->index % ZT_BLOCK];
-        return 1;
-    }
-    return 0;
-}
-
-static inline int zt_pixel_cached_2d(const zt_sampler *s, int32_t dim, zt_float2 *v)
-{
-    const pixel_data *p = (const pixel_data *)s->data;
-    if (dim < ZT_CACHE_DIMS && p->c2[dim].tag == s->tag) {
-        uint32_t e = (uint32_t)s->index % ZT_BLOCK;
-        v->x = p->c2[dim].x[e];
-        v->y = p->c2[dim].y[e];
-        return 1;
-    }
-    return 0;
+    return (uint32_t)index % ZT_BLOCK;
 }
 
 #endif

@@ -34,6 +34,7 @@ static void set_index(zt_sampler *s, int64_t index)
     s->index = index;
     s->ready = index < s->opt.samples_per_pixel;
     s->tag = s->ready ? zt_pixel_tag(index) : 0u;
+    s->slot = s->ready ? zt_pixel_slot(index) : 0u;
 }
 
 static void free_generic(zt_sampler *s)
@@ -92,6 +93,7 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
         return ZT_ERR_OUT_OF_MEMORY;
     *c = *s;
     c->data = NULL;
+    c->cache = NULL;
     c->array_size[0] = c->array_size[1] = NULL;
     for (k = 0; k < 2; ++k) {
         size_t bytes = (size_t)(s->n_arrays[k] ? s->n_arrays[k] : 1) * sizeof(int32_t);
@@ -267,25 +269,31 @@ static int32_t next_dim(zt_sampler *s, int k)
 
 float zt_get_1d(zt_sampler *s)
 {
+    const zt_cache *c;
     int32_t d;
-    float v;
     if (!valid_hot(s) || !in_sample(s))
         return 0.0f;
     d = next_dim(s, 0);
-    if (s->mode == &zt_mode_pixel && zt_pixel_cached_1d(s, d, &v))
-        return v;
+    c = s->cache;
+    if (c && d < ZT_CACHE_DIMS && c->tag1[d] == s->tag)
+        return c->v1[d][s->slot]; /* PIXEL: a block computed before */
     return s->mode->get_1d(s, d);
 }
 
 zt_float2 zt_get_2d(zt_sampler *s)
 {
     zt_float2 zero = {0.0f, 0.0f}, v;
+    const zt_cache *c;
     int32_t d;
     if (!valid_hot(s) || !in_sample(s))
         return zero;
     d = next_dim(s, 1);
-    if (s->mode == &zt_mode_pixel && zt_pixel_cached_2d(s, d, &v))
+    c = s->cache;
+    if (c && d < ZT_CACHE_DIMS && c->tag2[d] == s->tag) {
+        v.x = c->x2[d][s->slot]; /* PIXEL: a block computed before */
+        v.y = c->y2[d][s->slot];
         return v;
+    }
     return s->mode->get_2d(s, d);
 }
 
