@@ -49,6 +49,8 @@ ifeq ($(TOOLS_HAVE_DEPS),yes)
 ALL_TARGETS += $(TOOLS_BIN)
 CHECK_DEPS  += $(TOOLS_BIN) $(TOOLS_DEP_TESTS)
 CHECK_TESTS += "$(B)/tools/test_imageio $(B)/tools" "sh tools/tests/cli.sh $(B)/tools"
+else
+$(info tools: pkg-config finds no OpenEXR or libpng: zt-pattern and zt-render are skipped; sh scripts/deps.sh demo installs them or says how)
 endif
 
 .PHONY: tools demo install-tools tools-deps-note
