@@ -61,7 +61,7 @@ else
 # asks for a re-run: pkg-config was asked when make started.
 tools:
 	@sh scripts/deps.sh demo && \
-	  { echo "tools: dependencies installed; run make again" >&2; exit 1; }
+	  { echo "tools: the packages are there now; run make again (pkg-config was asked when make started)" >&2; exit 1; }
 endif
 
 # Renders the demo scene with every sampler at several spp into out/.
