@@ -66,9 +66,11 @@ $(STATIC): $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $(LIB_OBJ)
 
+PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
+	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
+
 $(PC): zerotwo.pc.in Makefile | $(B)/lib
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
-	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' $< > $@
+	$(PC_SED) zerotwo.pc.in > $@
 
 include tests/tests.mk
 -include tools/tools.mk
@@ -107,7 +109,7 @@ install-lib: $(SO_REAL) $(B)/$(SO_NAME) $(B)/libzerotwo.so $(STATIC) $(PC)
 	ln -sf libzerotwo.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SO_NAME)
 	ln -sf $(SO_NAME) $(DESTDIR)$(LIBDIR)/libzerotwo.so
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
-	install -m 644 $(PC) $(DESTDIR)$(LIBDIR)/pkgconfig/
+	$(PC_SED) zerotwo.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/zerotwo.pc
 
 install: $(INSTALL_TARGETS)
 

@@ -29,7 +29,7 @@ make --no-print-directory -s install PREFIX="$tmp/usr" >/dev/null
 make --no-print-directory -s install PREFIX=/opt/zt DESTDIR="$tmp/dest" >/dev/null
 layout "$tmp/usr"
 layout "$tmp/dest/opt/zt"
-grep -q '^prefix=/opt/zt$' "$tmp/dest/opt/zt/lib/pkgconfig/zerotwo.pc" || fail "DESTDIR leaked into the .pc file"
+grep -q '^prefix=/opt/zt$' "$tmp/dest/opt/zt/lib/pkgconfig/zerotwo.pc" || fail "the installed .pc file does not name the PREFIX given (prefix=/opt/zt)"
 
 echo "meson install --destdir $tmp/meson"
 rm -rf "$tmp/mbuild"
@@ -73,4 +73,9 @@ with zerotwo.Sampler(spp=16) as s:
 assert 0 <= x < 1 and 0 <= y < 1 and len(pts) == 32
 print("python binding", zerotwo.version(), "ok (no numpy in the venv: array.array path)")
 '
+echo "the Python tests against the pip-installed package and the installed library"
+cp -r bindings/python "$tmp/pysrc" # setuptools' build/ and egg-info stay out of the tree
+python3 -m pip install -q --root-user-action=ignore --target "$tmp/pytarget" "$tmp/pysrc"
+env -u ZEROTWO_LIBRARY ZEROTWO_TEST_INSTALLED=1 PYTHONPATH="$tmp/pytarget" \
+    LD_LIBRARY_PATH="$tmp/usr/lib" python3 -m pytest -q -p no:cacheprovider tests/python | tail -n 1
 echo "install checks passed"
