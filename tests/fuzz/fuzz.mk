@@ -23,7 +23,7 @@ FUZZ_SRC     := tests/fuzz/fuzz_api.c
 FUZZ_BIN     := $(FUZZ_B)/fuzz_api
 FUZZ_REPLAY  := $(B)/tests/fuzz_replay
 FUZZ_CFLAGS   = -std=c99 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off \
-  -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
+  -O2 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
   -fno-sanitize-recover=all -Iinclude -Ilib
 # libFuzzer: bounded input, memory and time per input; stop on the first
 # finding and leave the reproducer in $(FUZZ_B)/.

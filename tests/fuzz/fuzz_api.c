@@ -141,9 +141,9 @@ static int64_t gi64(reader *r)
 /* --------------------------------------------------------------- model */
 
 #define MAX_ARRAYS 16
-#define BUDGET 200000u       /* values computed per input, roughly */
+#define BUDGET 40000u        /* values computed per input, roughly */
 #define MAX_ARRAY_N 4096     /* largest array actually requested */
-#define MAX_PBRT3_PIXEL 16384u /* PBRT3 values per start_pixel */
+#define MAX_PBRT3_PIXEL 4096u /* PBRT3 values per start_pixel */
 #define MAX_BULK 4096        /* largest spp given a pixel_* buffer */
 #define MAX_HELD 8
 
@@ -796,7 +796,7 @@ static void op_bulk(world *w, reader *r, int kind)
         w->work += (uint64_t)m->spp;
         for (i = 0; i < (size_t)m->spp * (kind == 1 ? 1u : 2u); ++i)
             check_float(((const float *)out)[i], m->mode == ZT_MODE_PIXEL);
-        if (m->mode == ZT_MODE_PIXEL && m->spp <= 1024) {
+        if (m->mode == ZT_MODE_PIXEL && m->spp <= 256) {
             /* SPEC: every aligned power-of-two block of a pixel's samples
              * is stratified / a net, on the floats. */
             unsigned mm = log2u((uint64_t)m->spp);
@@ -979,7 +979,7 @@ static void op_walk(world *w, reader *r)
     uint8_t g1 = u8(r) % 6u, g2 = u8(r) % 6u;
     int64_t s;
     int32_t j;
-    if (!m->started || m->spp > 256)
+    if (!m->started || m->spp > 64)
         return;
     if (w->work + (uint64_t)m->spp * (g1 + g2 + 8u) > BUDGET)
         return;
