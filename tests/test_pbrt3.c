@@ -261,21 +261,19 @@ static void test_limits(void)
 {
     zt_sampler *s = make((int64_t)1 << 31, 0, 0); /* largest spp, nothing stored */
     CHECK(zt_samples_per_pixel(s) == (int64_t)1 << 31, "spp 2^31");
-    /* spp * n <= 2^31: n = 2 is one past the limit */
+    /* spp * max(n, 1) <= 2^31: n = 0 is exactly at the limit (and stores
+     * nothing), n = 2 is one past it */
+    CHECK_STATUS(zt_request_2d_array(s, 0), ZT_OK);
     CHECK_STATUS(zt_request_1d_array(s, 2), ZT_ERR_TOO_LARGE);
     CHECK_STATUS(zt_request_2d_array(s, 1 << 30), ZT_ERR_TOO_LARGE);
     CHECK_STATUS(zt_request_2d_array(s, 1 << 30), ZT_ERR_TOO_LARGE);
     zt_sampler_destroy(s);
     s = make(1 << 10, 1, 0);
-    {
-        /* 2^31 values exactly: within the limit.  That is 8 GiB, which a
-         * machine (or valgrind) may refuse: then OUT_OF_MEMORY, never
-         * TOO_LARGE, and the sampler is unchanged. */
-        zt_status st = zt_request_1d_array(s, 1 << 21);
-        CHECK(st == ZT_OK || st == ZT_ERR_OUT_OF_MEMORY, "2^31 total accepted: %s",
-              zt_status_string(st));
-    }
+    /* 2^21 values per sample is exactly 2^31 in all: within the limit but
+     * 8 GiB of storage, which no test should touch; one past it is
+     * refused before anything is allocated. */
     CHECK_STATUS(zt_request_1d_array(s, 1 << 22), ZT_ERR_TOO_LARGE);
+    CHECK_STATUS(zt_request_1d_array(s, 1 << 10), ZT_OK); /* 2^20 values, 4 MiB */
     CHECK_STATUS(zt_request_1d_array(s, INT32_MAX), ZT_ERR_TOO_LARGE);
     CHECK_STATUS(zt_request_1d_array(s, -4), ZT_ERR_INVALID_ARGUMENT);
     CHECK_STATUS(zt_request_1d_array(s, (1 << 21) + 1), ZT_ERR_INVALID_ARGUMENT);
