@@ -26,9 +26,9 @@ $(B)/tools/render.o: tools/render.c tools/render.h tools/scene.h include/zerotwo
 	$(CC) $(ZT_CFLAGS) -c $< -o $@
 $(B)/tools/imageio.o: tools/imageio.c tools/imageio.h | $(B)/tools
 	$(CC) $(ZT_CFLAGS) $(TOOLS_DEP_CFLAGS) -c $< -o $@
-$(B)/tools/zt-render.o: tools/zt-render.c tools/imageio.h tools/render.h tools/scene.h include/zerotwo.h | $(B)/tools
+$(B)/tools/zt-render.o: tools/zt-render.c tools/cli.h tools/imageio.h tools/render.h tools/scene.h include/zerotwo.h | $(B)/tools
 	$(CC) $(ZT_CFLAGS) -c $< -o $@
-$(B)/tools/zt-pattern.o: tools/zt-pattern.c tools/imageio.h include/zerotwo.h | $(B)/tools
+$(B)/tools/zt-pattern.o: tools/zt-pattern.c tools/cli.h tools/imageio.h include/zerotwo.h | $(B)/tools
 	$(CC) $(ZT_CFLAGS) -c $< -o $@
 
 $(B)/tools/zt-render: $(B)/tools/zt-render.o $(B)/tools/imageio.o $(B)/tools/render.o $(B)/tools/scene.o $(STATIC)

@@ -9,6 +9,7 @@
 
 #include <zerotwo.h>
 
+#include "cli.h"
 #include "imageio.h"
 
 static const char *prog = "zt-pattern";
@@ -47,18 +48,6 @@ static int bad(const char *fmt, const char *a)
     fprintf(stderr, fmt, a);
     fprintf(stderr, "\n%s: try '%s --help'\n", prog, prog);
     return 2;
-}
-
-static int parse_long(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno != 0 || end == s || *end != '\0' || v < lo || v > hi)
-        return 0;
-    *out = v;
-    return 1;
 }
 
 /* 1 if every elementary interval 2^-a x 2^-(m-a) holds exactly one point,
