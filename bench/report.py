@@ -45,6 +45,9 @@ def ensure_packages():
         print("report: installing with pip: " + " ".join(missing), flush=True)
         subprocess.run([sys.executable, "-m", "pip", "install", "-q", "-r",
                         os.path.join(HERE, "requirements.txt")], check=True)
+        print("report: installed: " + " ".join(missing), flush=True)
+    else:
+        print("report: Python packages present: matplotlib numpy scipy", flush=True)
 
 
 def first_line(cmd):
