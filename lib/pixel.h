@@ -1,8 +1,8 @@
 /* pixel.h - PIXEL mode's data, shared with sampler.c only for the inline
  * cache that zt_get_1d / zt_get_2d read inline (a hit then costs no call
- * into the mode: measured in bench/, the indirect call and its prologue
- * were a third of a get, and the instruction count of a hit is what
- * bounds a pixel loop). */
+ * into the mode: in a perf profile of the pixel loop the indirect call and
+ * its prologue were a large share of a get, and the instruction count of
+ * a hit is what bounds a pixel loop). */
 #ifndef ZT_PIXEL_H
 #define ZT_PIXEL_H
 
@@ -13,8 +13,9 @@
  * zt_start_next_sample), zt_get_1d / zt_get_2d compute the dimensions
  * below ZT_CACHE_DIMS in aligned blocks of ZT_BLOCK samples (AVX2
  * batches whose latency overlaps), and serve the block's other samples
- * from here: measured in bench/ (get_2d_pixel_loop), blocks of 8, 16, 32
- * cost 10.1, 8.8, 8.5 ns per get on the benchmark machine.  A sample
+ * from here: in a pixel-loop probe with an earlier kernel, blocks of 8,
+ * 16, 32 cost 10.1, 8.8, 8.5 ns per get (bench/ get_2d_pixel_loop gives
+ * the current figure).  A sample
  * reached by zt_set_sample_number (random access, a progressive
  * renderer's pass) computes only the values asked for.  The cache never
  * changes a value: it only holds what the kernel gave. */

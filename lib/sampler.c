@@ -15,7 +15,8 @@ static int valid(const zt_sampler *s)
 
 /* The per-sample calls (gets, zt_start_next_sample) check only for NULL:
  * like libarchive, the handle's magic is checked on every entry but the
- * hot ones, where its load and branch were measured at 3% of a get. */
+ * hot ones, where a load and a branch are a noticeable part of a
+ * 27-instruction cache hit. */
 static int valid_hot(const zt_sampler *s)
 {
     return s != NULL;

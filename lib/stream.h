@@ -36,7 +36,8 @@ static inline uint32_t zt_stream_next(zt_stream *s)
 /* Skip k draws (jumping the LCG when k passes the buffer). */
 void zt_stream_skip(zt_stream *s, uint64_t k);
 
-/* The generator positioned at the stream's next draw. */
+/* The generator positioned at the stream's next draw (the tests use it
+ * to check zt_stream_skip against serial draws). */
 zt_pcg32 zt_stream_position(const zt_stream *s);
 
 static inline float zt_stream_float(zt_stream *s)
