@@ -64,7 +64,7 @@ static uint32_t gray_vdc_x4(uint32_t n, uint32_t *v, float *out)
 {
     const __m128i off = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
     uint32_t i;
-    for (i = 0; i + 4 <= n; i += 4) {
+    for (i = 0; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
         __m128i p = _mm_xor_si128(_mm_set1_epi32((int)*v), off);
         _mm_storeu_ps(out + i, pbrt_float_x4(p));
         *v ^= 0x40000000u ^ (0x80000000u >> zt_ctz32(i + 4u));
@@ -78,7 +78,7 @@ static uint32_t gray_sobol_x4(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *o
     const __m128i ox = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
     const __m128i oy = _mm_setr_epi32(0, (int)0x80000000u, 0x40000000, (int)0xc0000000u);
     uint32_t i;
-    for (i = 0; i + 4 <= n; i += 4) {
+    for (i = 0; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
         unsigned c = zt_ctz32(i + 4u);
         __m128 fx = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*x), ox));
         __m128 fy = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*y), oy));

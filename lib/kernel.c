@@ -130,7 +130,7 @@ static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base,
     uint32_t e = 0;
     if (base % 8 != 0)
         return 0; /* batches are aligned blocks (always so in PIXEL mode) */
-    for (; e + 8 <= n; e += 8)
+    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
         batch_1d(p, base + e, out + e);
     return e;
 }
@@ -164,7 +164,7 @@ static ZT_TARGET_AVX2 uint32_t fill_2d_split_avx2(const zt_pattern *p, uint32_t 
     uint32_t e = 0;
     if (base % 8 != 0)
         return 0;
-    for (; e + 8 <= n; e += 8)
+    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
         batch_2d_split(p, base + e, xs + e, ys + e);
     return e;
 }
@@ -175,7 +175,7 @@ static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base,
     uint32_t e = 0;
     if (base % 8 != 0)
         return 0; /* batches are aligned blocks (always so in PIXEL mode) */
-    for (; e + 8 <= n; e += 8)
+    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
         batch_2d(p, base + e, &out[e].x);
     return e;
 }
