@@ -16,9 +16,10 @@ BENCH_OPT  ?= -O3
 BENCH_PY   ?= python3
 # more report.py arguments, e.g. BENCH_REPORT_ARGS="--commit abc123"
 BENCH_REPORT_ARGS ?=
-BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/error.c \
+BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/speed_pbrt3.c \
+              bench/speed_pixel.c bench/error.c \
               tools/scene.c tools/render.c
-BENCH_HDR  := bench/bench.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
+BENCH_HDR  := bench/bench.h bench/speed.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
 BENCH_BIN  := $(B)/bench/zt-bench
 BENCH_TESTS := $(B)/bench/test_bench_integrands $(B)/bench/test_bench_fit
 BENCH_FLAGS = $(ZT_CFLAGS) $(BENCH_OPT)

@@ -4,7 +4,8 @@
 # into the build dir.  The benchmark and its baselines at -O3.
 bench_inc = include_directories('.', '../tools')
 bench_exe = executable('zt-bench',
-  files('main.c', 'common.c', 'fit.c', 'speed.c', 'error.c',
+  files('main.c', 'common.c', 'fit.c', 'speed.c', 'speed_pbrt3.c',
+        'speed_pixel.c', 'error.c',
         '../tools/scene.c', '../tools/render.c'),
   include_directories : bench_inc,
   dependencies : zerotwo_static_dep,
