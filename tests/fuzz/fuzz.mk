@@ -71,8 +71,9 @@ $(VG_DRV): $(TEST_DRV) tests/fuzz/fuzz.mk
 	printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' "$(abspath $(TEST_DRV))" > $@
 	chmod +x $@
 
-# The same programs as tests/tests.mk's C_TESTS, each run by valgrind.
-VG_TESTS := $(foreach t,$(TEST_BIN),"$(VALGRIND) $(t)") \
+# The same programs as tests/tests.mk's C_TESTS, each run by valgrind,
+# but test_large_n (2^32-point calls: hours under valgrind).
+VG_TESTS := $(foreach t,$(filter-out %/test_large_n,$(TEST_BIN)),"$(VALGRIND) $(t)") \
   $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(VG_DRV) $(v)") \
   "$(VALGRIND) $(FUZZ_REPLAY) $(FUZZ_CORPUS)/*"
 
