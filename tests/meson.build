@@ -12,6 +12,9 @@ foreach t : c_tests
   test(t, exe, timeout : 300)
 endforeach
 
+test('test_threads', executable('test_threads', 'test_threads.c',
+  dependencies : [zerotwo_static_dep, dependency('threads')]), timeout : 300)
+
 pbrt3_stream = executable('pbrt3_stream', 'pbrt3_stream.c',
   dependencies : zerotwo_static_dep)
 sh = find_program('sh')

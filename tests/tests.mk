@@ -8,8 +8,11 @@ TEST_DRV   := $(B)/tests/pbrt3_stream
 VECTORS    := $(sort $(wildcard tests/vectors/pbrt3/*.txt))
 TEST_HDR   := tests/check.h
 
+# Extra libraries of one test: TEST_LIBS_<name>.
+TEST_LIBS_test_threads := -pthread
+
 $(B)/tests/%: tests/%.c $(STATIC) $(TEST_HDR) | $(B)/tests
-	$(CC) $(ZT_CFLAGS) -Ilib $< -o $@ $(STATIC) -lm $(ZT_LDFLAGS)
+	$(CC) $(ZT_CFLAGS) -Ilib $< -o $@ $(STATIC) -lm $(TEST_LIBS_$*) $(ZT_LDFLAGS)
 
 C_TESTS := $(TEST_BIN) $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(TEST_DRV) $(v)")
 
@@ -19,3 +22,18 @@ CHECK_TESTS += $(C_TESTS)
 .PHONY: check-c
 check-c: $(TEST_BIN) $(TEST_DRV)
 	@sh tests/runner.sh $(C_TESTS)
+
+# make check-tsan: the tests that start threads, built with
+# ThreadSanitizer in a directory of their own; a data race report is a
+# failure (halt_on_error: the test exits non-zero at the first one).
+TSAN_B     ?= build-make-tsan
+TSAN_TESTS := test_threads
+.PHONY: check-tsan check-tsan-run
+check-tsan:
+	TSAN_OPTIONS=halt_on_error=1 \
+	$(MAKE) B=$(TSAN_B) OPT=-O1 \
+	  EXTRA_CFLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
+	  EXTRA_LDFLAGS="-fsanitize=thread" check-tsan-run
+check-tsan-run: $(patsubst %,$(B)/tests/%,$(TSAN_TESTS))
+	@sh tests/runner.sh $(patsubst %,$(B)/tests/%,$(TSAN_TESTS))
+CLEAN_DIRS += $(TSAN_B)
