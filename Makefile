@@ -10,7 +10,7 @@
 # Parts of the build live beside what they build (tests/tests.mk, ...);
 # each adds to the variables below.
 
-VERSION    := 1.0.0
+VERSION    := 1.1.0
 SOVERSION  := 1
 PREFIX     ?= /usr/local
 DESTDIR    ?=

@@ -1,6 +1,6 @@
 # zerotwo - meson build.  Same products and tests as the Makefile.
 project('zerotwo', 'c',
-  version : '1.0.0',
+  version : '1.1.0',
   license : 'MIT',
   meson_version : '>= 0.61',
   default_options : ['c_std=c99', 'warning_level=3', 'werror=true',
@@ -16,7 +16,7 @@ inc = include_directories('include')
 map = files('lib/zerotwo.map')
 lib_src = files(
   'lib/graycode.c', 'lib/kernel.c', 'lib/options.c', 'lib/pbrt3.c', 'lib/pcg32.c',
-  'lib/pixel.c', 'lib/sampler.c', 'lib/status.c', 'lib/stream.c')
+  'lib/pixel.c', 'lib/sample.c', 'lib/sampler.c', 'lib/status.c', 'lib/stream.c')
 
 zerotwo = both_libraries('zerotwo', lib_src,
   include_directories : inc,

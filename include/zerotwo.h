@@ -34,7 +34,7 @@ extern "C" {
 /* ---------------------------------------------------------------- version */
 
 #define ZT_VERSION_MAJOR 1
-#define ZT_VERSION_MINOR 0
+#define ZT_VERSION_MINOR 1
 #define ZT_VERSION_PATCH 0
 /* major*10000 + minor*100 + patch, as zt_version() returns at run time. */
 #define ZT_VERSION_NUMBER \
@@ -42,7 +42,7 @@ extern "C" {
 
 /* Runtime version of the linked library (compare with ZT_VERSION_NUMBER). */
 ZT_API unsigned zt_version(void);
-/* "1.0.0": a static string, never NULL. */
+/* "1.1.0": a static string, never NULL. */
 ZT_API const char *zt_version_string(void);
 
 /* ----------------------------------------------------------------- status */
@@ -182,6 +182,12 @@ ZT_API int zt_start_next_sample(zt_sampler *s);
  * and nothing changed; before zt_start_pixel: 0 with BAD_STATE. */
 ZT_API int zt_set_sample_number(zt_sampler *s, int64_t index);
 
+/* The current sample index of the current pixel: 0 after zt_start_pixel,
+ * + 1 per zt_start_next_sample (past spp too, as pbrt-v3's
+ * CurrentSampleNumber), the index given to zt_set_sample_number.  -1 for
+ * NULL or before the first zt_start_pixel.  Only reads s.  (1.1) */
+ZT_API int64_t zt_sample_number(const zt_sampler *s);
+
 /* The next 1D value / 2D point of the current sample, in [0, 1).
  * On failure (BAD_STATE: before zt_start_pixel or past the last sample)
  * 0 / {0, 0}, with the status in zt_sampler_last_error. */
@@ -204,6 +210,42 @@ ZT_API const zt_float2 *zt_get_2d_array(zt_sampler *s, int32_t n);
  * INVALID_ARGUMENT).  BAD_STATE before zt_start_pixel. */
 ZT_API zt_status zt_pixel_1d(zt_sampler *s, int32_t dim, float *out);
 ZT_API zt_status zt_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out);
+
+/* ---------------------------------------------- stateless sampling (1.1) */
+
+/*
+ * The value that sample `index`, 1D (2D) dimension `dim` of pixel (x, y)
+ * has in s's configuration (PIXEL mode), without touching s's cursors:
+ * equal, bit for bit, to what zt_start_pixel(s, x, y),
+ * zt_set_sample_number(s, index) and dim + 1 calls of zt_get_1d
+ * (zt_get_2d) give.  Arrays are not covered (their values are one
+ * sequence over the pixel's spp * n points: use zt_get_*_array).
+ * s is only read: any number of threads may call these on one handle at
+ * once (and the handle's own thread may go on using it), and
+ * zt_sampler_last_error is not changed.
+ * Errors, in this order: INVALID_ARGUMENT (s not a live sampler, out
+ * NULL), UNSUPPORTED (PBRT3 mode: its values depend on call order by
+ * design), INVALID_ARGUMENT (index < 0, dim < 0), TOO_LARGE (index >=
+ * spp).  Nothing is written on failure.
+ */
+ZT_API zt_status zt_sample_1d(const zt_sampler *s, int32_t x, int32_t y,
+                              int64_t index, int32_t dim, float *out);
+ZT_API zt_status zt_sample_2d(const zt_sampler *s, int32_t x, int32_t y,
+                              int64_t index, int32_t dim, zt_float2 *out);
+
+/* The same for n independent queries: out[i] is the value of pixel
+ * (x[i], y[i]), sample index[i], dimension dim[i].  The form numpy and
+ * wavefront renderers use.  n == 0 writes nothing (the pointers may then
+ * be NULL).  Every query is checked before anything is written; the
+ * first failing query's status is returned and nothing is written. */
+ZT_API zt_status zt_sample_1d_many(const zt_sampler *s, size_t n,
+                                   const int32_t *x, const int32_t *y,
+                                   const int64_t *index, const int32_t *dim,
+                                   float *out);
+ZT_API zt_status zt_sample_2d_many(const zt_sampler *s, size_t n,
+                                   const int32_t *x, const int32_t *y,
+                                   const int64_t *index, const int32_t *dim,
+                                   zt_float2 *out);
 
 /* ----------------------------------------------------- stateless sequences */
 

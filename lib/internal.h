@@ -58,6 +58,12 @@ struct zt_sampler {
     void *data; /* the mode's */
 };
 
+/* A live handle: not NULL, and stamped by zt_sampler_create. */
+static inline int zt_valid(const struct zt_sampler *s)
+{
+    return s && s->magic == ZT_SAMPLER_MAGIC;
+}
+
 /* options.c: read a caller's options (NULL: defaults) into *out, with
  * spp rounded and scramble resolved; *rounded_from is the spp asked for
  * when it was rounded, else 0. */

@@ -37,13 +37,13 @@ static uint64_t pixel_key_of(uint64_t seed_key, int32_t x, int32_t y)
     return zt_mix64(seed_key ^ zt_mix64(xy + 0x9e3779b97f4a7c15ULL));
 }
 
-/* The pattern of one dimension (or array) of the current pixel. */
-static zt_pattern pattern_of(const zt_sampler *s, unsigned domain,
-                             uint32_t dim, unsigned bits)
+/* The pattern of one dimension (or array) of the pixel whose key is
+ * pixel_key. */
+static zt_pattern pattern_at(const zt_sampler *s, uint64_t pixel_key,
+                             unsigned domain, uint32_t dim, unsigned bits)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
     uint64_t d = ((uint64_t)domain << 32) | dim;
-    uint64_t h = zt_mix64(p->pixel_key + d * 0x9e3779b97f4a7c15ULL);
+    uint64_t h = zt_mix64(pixel_key + d * 0x9e3779b97f4a7c15ULL);
     uint64_t g = zt_mix64(h ^ 0xd1b54a32d192ed03ULL);
     zt_pattern pat;
     pat.k.perm = (uint32_t)h;
@@ -53,6 +53,13 @@ static zt_pattern pattern_of(const zt_sampler *s, unsigned domain,
     pat.shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
     pat.scramble = s->opt.scramble;
     return pat;
+}
+
+/* The pattern of one dimension (or array) of the current pixel. */
+static zt_pattern pattern_of(const zt_sampler *s, unsigned domain,
+                             uint32_t dim, unsigned bits)
+{
+    return pattern_at(s, ((const pixel_data *)s->data)->pixel_key, domain, dim, bits);
 }
 
 /* The samples [8b, 8b + 8) of the pixel that hold sample i. */
@@ -283,6 +290,29 @@ static zt_status pixel_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out)
     zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
     zt_fill_2d(&pat, 0, (uint32_t)s->opt.samples_per_pixel, out);
     return ZT_OK;
+}
+
+/* ------------------------------------------------------ stateless calls */
+
+/* The value of sample `index` in 1D / 2D dimension `dim` of pixel (x, y):
+ * the same pattern and point as the sequential gets (get_1d_slow,
+ * get_2d_slow), computed from the handle's options only. */
+float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y,
+                        uint32_t index, int32_t dim)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    zt_pattern pat = pattern_at(s, pixel_key_of(p->seed_key, x, y), DOMAIN_1D,
+                                (uint32_t)dim, 32);
+    return zt_pattern_1d(&pat, index);
+}
+
+zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y,
+                            uint32_t index, int32_t dim)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    zt_pattern pat = pattern_at(s, pixel_key_of(p->seed_key, x, y), DOMAIN_2D,
+                                (uint32_t)dim, 32);
+    return zt_pattern_2d(&pat, index);
 }
 
 const zt_mode zt_mode_pixel = {

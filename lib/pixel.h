@@ -54,4 +54,12 @@ static inline uint32_t zt_pixel_slot(int64_t index)
     return (uint32_t)index % ZT_BLOCK;
 }
 
+/* The stateless calls (sample.c): the value of sample index (< spp) in
+ * 1D / 2D dimension dim (>= 0) of pixel (x, y) of PIXEL-mode sampler s,
+ * equal bit for bit to what the sequential calls give.  s is only read. */
+float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y,
+                        uint32_t index, int32_t dim);
+zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y,
+                            uint32_t index, int32_t dim);
+
 #endif

@@ -8,11 +8,6 @@
 #include "internal.h"
 #include "pixel.h"
 
-static int valid(const zt_sampler *s)
-{
-    return s && s->magic == ZT_SAMPLER_MAGIC;
-}
-
 /* The per-sample calls (gets, zt_start_next_sample) check only for NULL:
  * like libarchive, the handle's magic is checked on every entry but the
  * hot ones, where a load and a branch are a noticeable part of a
@@ -87,7 +82,7 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
     int k;
     zt_status st;
 
-    if (!valid(s) || !out)
+    if (!zt_valid(s) || !out)
         return ZT_ERR_INVALID_ARGUMENT;
     c = (zt_sampler *)malloc(sizeof *c);
     if (!c)
@@ -119,7 +114,7 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
 
 void zt_sampler_destroy(zt_sampler *s)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return;
     s->mode->destroy(s);
     free_generic(s);
@@ -127,12 +122,12 @@ void zt_sampler_destroy(zt_sampler *s)
 
 zt_status zt_sampler_last_error(const zt_sampler *s)
 {
-    return valid(s) ? s->last_error : ZT_ERR_INVALID_ARGUMENT;
+    return zt_valid(s) ? s->last_error : ZT_ERR_INVALID_ARGUMENT;
 }
 
 int64_t zt_samples_per_pixel(const zt_sampler *s)
 {
-    return valid(s) ? s->opt.samples_per_pixel : -1;
+    return zt_valid(s) ? s->opt.samples_per_pixel : -1;
 }
 
 int32_t zt_round_count(const zt_sampler *s, int32_t n)
@@ -152,7 +147,7 @@ static zt_status request_array(zt_sampler *s, int kind, int32_t n)
 {
     int k = kind - 1;
     zt_status st;
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (s->started)
         return done(s, ZT_ERR_BAD_STATE);
@@ -189,7 +184,7 @@ zt_status zt_request_2d_array(zt_sampler *s, int32_t n)
 
 zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     s->started = 1;
     s->px = x;
@@ -223,7 +218,9 @@ int zt_start_next_sample(zt_sampler *s)
     }
     reset_sample(s);
     s->sequential = 1;
-    if (s->index < s->opt.samples_per_pixel)
+    /* As pbrt-v3's ++currentPixelSampleIndex, past the end too (so that
+     * zt_sample_number equals its CurrentSampleNumber); saturating. */
+    if (s->index < INT64_MAX)
         set_index(s, s->index + 1);
     done(s, ZT_OK);
     return s->ready;
@@ -231,7 +228,7 @@ int zt_start_next_sample(zt_sampler *s)
 
 int zt_set_sample_number(zt_sampler *s, int64_t index)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return 0;
     if (!s->started) {
         done(s, ZT_ERR_BAD_STATE);
@@ -301,7 +298,7 @@ zt_float2 zt_get_2d(zt_sampler *s)
 static const void *get_array(zt_sampler *s, int kind, int32_t n)
 {
     int k = kind - 1;
-    if (!valid(s))
+    if (!zt_valid(s))
         return NULL;
     if (!s->started) {
         s->last_error = ZT_ERR_BAD_STATE;
@@ -328,7 +325,7 @@ const zt_float2 *zt_get_2d_array(zt_sampler *s, int32_t n)
 
 zt_status zt_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (!out || dim < 0)
         return done(s, ZT_ERR_INVALID_ARGUMENT);
@@ -339,7 +336,7 @@ zt_status zt_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 
 zt_status zt_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (!out || dim < 0)
         return done(s, ZT_ERR_INVALID_ARGUMENT);

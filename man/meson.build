@@ -2,7 +2,8 @@
 # same checks as man/man.mk.
 man_sh = find_program('sh')
 man3_pages = files('man3/zerotwo.3', 'man3/zt_get_1d.3',
-  'man3/zt_sampler_create.3', 'man3/zt_sobol02.3', 'man3/zt_start_pixel.3',
+  'man3/zt_sample_1d.3', 'man3/zt_sampler_create.3', 'man3/zt_sobol02.3',
+  'man3/zt_start_pixel.3',
   'man3/zt_status_string.3')
 man_pages = man3_pages + files('man7/zerotwo.7')
 # The tools' pages, whichever exist.

@@ -20,7 +20,7 @@ def map_symbols():
             if line.startswith("global:"):
                 in_global = True
                 line = line[len("global:"):].strip()
-            elif line.startswith("local:"):
+            elif line.startswith(("local:", "}")):  # a node ends: "} ZEROTWO_1.0;"
                 in_global = False
             if in_global and line.endswith(";") and line[:-1].strip():
                 syms.add(line[:-1].strip())

@@ -375,3 +375,32 @@ def test_many_samplers_are_freed():
         s.start_pixel(i, i)
         del s, c
     gc.collect()
+
+
+def test_stateless_calls_equal_the_sequential_ones():
+    # zt_sample_1d / zt_sample_2d through the Sampler: the value of a
+    # (pixel, sample, dimension), bit-equal to the sequential gets.
+    with zerotwo.Sampler(spp=16, seed=3) as s, zerotwo.Sampler(spp=16, seed=3) as w:
+        assert s.sample_number == -1
+        s.start_pixel(2, 5)
+        assert s.sample_number == 0
+        for index in (0, 7, 15):
+            w.start_pixel(-4, 9)
+            w.set_sample_number(index)
+            ones = [w.get_1d() for _ in range(3)]
+            twos = [w.get_2d() for _ in range(3)]
+            for d in range(3):
+                assert s.sample_1d(-4, 9, index, d) == ones[d]
+                assert s.sample_2d(-4, 9, index, d) == twos[d]
+        assert s.sample_number == 0  # s did not move
+        with pytest.raises(zerotwo.ZeroTwoError) as e:
+            s.sample_2d(0, 0, 16, 0)
+        assert e.value.status == zerotwo.ERR_TOO_LARGE
+        with pytest.raises(zerotwo.ZeroTwoError) as e:
+            s.sample_1d(0, 0, -1, 0)
+        assert e.value.status == zerotwo.ERR_INVALID_ARGUMENT
+    with zerotwo.Sampler(spp=16, mode="pbrt3") as p:
+        p.start_pixel(0, 0)
+        with pytest.raises(zerotwo.ZeroTwoError) as e:
+            p.sample_1d(0, 0, 0, 0)
+        assert e.value.status == zerotwo.ERR_UNSUPPORTED

@@ -37,7 +37,7 @@ try:
 except ImportError:  # everything still works; bulk calls give array.array
     _np = None
 
-__version__ = "1.0.0"
+__version__ = "1.1.0"
 HAVE_NUMPY = _np is not None
 
 __all__ = [
@@ -96,6 +96,12 @@ def _u32(v, name, where, too_large=ERR_INVALID_ARGUMENT):
     if v > 0xFFFFFFFF:
         raise ZeroTwoError(too_large, where, "%s %d does not fit in uint32_t" % (name, v))
     return v
+
+
+def _index64(v, where):
+    """A sample index: beyond int64 is beyond spp (TOO_LARGE), below it
+    negative (INVALID_ARGUMENT); clamped so that ctypes does not wrap."""
+    return max(min(_int(v, "index", where), _INT64_MAX), -1)
 
 
 def _seed(v, where):
@@ -362,6 +368,32 @@ class Sampler:
         # (INVALID_ARGUMENT): clamp rather than let ctypes wrap it.
         return _lib.zt_set_sample_number(self._h("set_sample_number"),
                                          max(min(i, _INT64_MAX), -1)) != 0
+
+    @property
+    def sample_number(self):
+        """The current sample index of the current pixel (-1 before the
+        first start_pixel)."""
+        return _lib.zt_sample_number(self._h("sample_number"))
+
+    def sample_1d(self, x, y, index, dim):
+        """The value of 1D dimension `dim` of sample `index` of pixel
+        (x, y), as the sequential calls give it, without moving the
+        sampler (PIXEL mode)."""
+        where = "Sampler.sample_1d"
+        v = _ct.c_float()
+        _lib.zt_sample_1d(self._h("sample_1d"), _coord(x, "x", where), _coord(y, "y", where),
+                          _index64(index, where), _int32(dim, "dim", where), _ct.byref(v))
+        return v.value
+
+    def sample_2d(self, x, y, index, dim):
+        """The point of 2D dimension `dim` of sample `index` of pixel
+        (x, y), as the sequential calls give it, without moving the
+        sampler (PIXEL mode)."""
+        where = "Sampler.sample_2d"
+        v = _capi.ZtFloat2()
+        _lib.zt_sample_2d(self._h("sample_2d"), _coord(x, "x", where), _coord(y, "y", where),
+                          _index64(index, where), _int32(dim, "dim", where), _ct.byref(v))
+        return (v.x, v.y)
 
     def get_1d(self):
         return _lib.zt_get_1d(self._h("get_1d"))

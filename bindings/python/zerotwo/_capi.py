@@ -312,6 +312,18 @@ DECLARATIONS = {
     "zt_van_der_corput_u32": (_status, [_u32, _u32, U32Out], _check_status),
     "zt_sobol02_u32": (_status, [_u32, _u32, _u32, U32Out], _check_status),
     "zt_sobol02_owen": (_status, [_u32, _u64, FloatOut], _check_status),
+    # 1.1
+    "zt_sample_number": (_i64, [_S], _check_none),
+    "zt_sample_1d": (_status, [_S, _i32, _i32, _i64, _i32, ctypes.POINTER(ctypes.c_float)],
+                     _check_status),
+    "zt_sample_2d": (_status, [_S, _i32, _i32, _i64, _i32, ctypes.POINTER(ZtFloat2)],
+                     _check_status),
+    "zt_sample_1d_many": (_status, [_S, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p,
+                                    ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p],
+                          _check_status),
+    "zt_sample_2d_many": (_status, [_S, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p,
+                                    ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p],
+                          _check_status),
 }
 
 

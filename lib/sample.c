@@ -1,0 +1,100 @@
+/* sample.c - the stateless sampling calls (1.1): the value of (pixel,
+ * sample, dimension) from a handle that is only read, one query or many.
+ * The arguments are checked here, all of them before anything is
+ * written; PIXEL mode computes (pixel.h). */
+#include "internal.h"
+#include "pixel.h"
+
+/* The status of one query, in this order: a handle that is not a live
+ * sampler, PBRT3 mode, a negative index or dimension, index >= spp. */
+static zt_status check_query(const zt_sampler *s, int64_t index, int32_t dim)
+{
+    if (s->mode != &zt_mode_pixel)
+        return ZT_ERR_UNSUPPORTED; /* PBRT3: values depend on call order */
+    if (index < 0 || dim < 0)
+        return ZT_ERR_INVALID_ARGUMENT;
+    if (index >= s->opt.samples_per_pixel)
+        return ZT_ERR_TOO_LARGE;
+    return ZT_OK;
+}
+
+zt_status zt_sample_1d(const zt_sampler *s, int32_t x, int32_t y,
+                       int64_t index, int32_t dim, float *out)
+{
+    zt_status st;
+    if (!zt_valid(s) || !out)
+        return ZT_ERR_INVALID_ARGUMENT;
+    st = check_query(s, index, dim);
+    if (st != ZT_OK)
+        return st;
+    *out = zt_pixel_value_1d(s, x, y, (uint32_t)index, dim);
+    return ZT_OK;
+}
+
+zt_status zt_sample_2d(const zt_sampler *s, int32_t x, int32_t y,
+                       int64_t index, int32_t dim, zt_float2 *out)
+{
+    zt_status st;
+    if (!zt_valid(s) || !out)
+        return ZT_ERR_INVALID_ARGUMENT;
+    st = check_query(s, index, dim);
+    if (st != ZT_OK)
+        return st;
+    *out = zt_pixel_value_2d(s, x, y, (uint32_t)index, dim);
+    return ZT_OK;
+}
+
+/* Every query of a batch is checked before the first value is written, so
+ * a failed call writes nothing.  The first failing query's status wins
+ * (queries in order; within one, the order of check_query). */
+static zt_status check_many(const zt_sampler *s, size_t n, const int32_t *x,
+                            const int32_t *y, const int64_t *index,
+                            const int32_t *dim, const void *out)
+{
+    size_t i;
+    if (!zt_valid(s))
+        return ZT_ERR_INVALID_ARGUMENT;
+    if (n == 0)
+        return ZT_OK; /* the arrays may then be NULL */
+    if (!x || !y || !index || !dim || !out)
+        return ZT_ERR_INVALID_ARGUMENT;
+    for (i = 0; i < n; ++i) {
+        zt_status st = check_query(s, index[i], dim[i]);
+        if (st != ZT_OK)
+            return st;
+    }
+    return ZT_OK;
+}
+
+zt_status zt_sample_1d_many(const zt_sampler *s, size_t n, const int32_t *x,
+                            const int32_t *y, const int64_t *index,
+                            const int32_t *dim, float *out)
+{
+    size_t i;
+    zt_status st = check_many(s, n, x, y, index, dim, out);
+    if (st != ZT_OK)
+        return st;
+    for (i = 0; i < n; ++i)
+        out[i] = zt_pixel_value_1d(s, x[i], y[i], (uint32_t)index[i], dim[i]);
+    return ZT_OK;
+}
+
+zt_status zt_sample_2d_many(const zt_sampler *s, size_t n, const int32_t *x,
+                            const int32_t *y, const int64_t *index,
+                            const int32_t *dim, zt_float2 *out)
+{
+    size_t i;
+    zt_status st = check_many(s, n, x, y, index, dim, out);
+    if (st != ZT_OK)
+        return st;
+    for (i = 0; i < n; ++i)
+        out[i] = zt_pixel_value_2d(s, x[i], y[i], (uint32_t)index[i], dim[i]);
+    return ZT_OK;
+}
+
+int64_t zt_sample_number(const zt_sampler *s)
+{
+    if (!zt_valid(s) || !s->started)
+        return -1;
+    return s->index;
+}
