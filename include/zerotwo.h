@@ -79,7 +79,11 @@ enum {
 enum {
     ZT_FLAG_EXACT_SPP = 1u,        /* refuse a non-power-of-two spp */
     ZT_FLAG_NO_SHUFFLE = 2u,       /* no decorrelation: shows the artifact */
-    ZT_FLAG_FALLBACK_X_FIRST = 4u  /* PBRT3: RNG 2D fallback as clang builds */
+    ZT_FLAG_FALLBACK_X_FIRST = 4u, /* PBRT3: RNG 2D fallback as clang builds */
+    /* (1.1) PIXEL only (PBRT3: UNSUPPORTED): neighbouring pixels' sequences
+     * arranged so that the image's error is blue noise; every per-pixel
+     * guarantee stays.  Values then depend on spp.  See zerotwo(7). */
+    ZT_FLAG_BLUE_NOISE = 8u
 };
 
 /* Receives warnings (e.g. "spp rounded up"); called synchronously from

@@ -1,8 +1,11 @@
-/* kernel.c - bulk fills of PIXEL mode's points: the scalar definition and
- * an AVX2 version chosen at run time (same bits: integer arithmetic and
+/* kernel.c - the bulk forms of PIXEL mode's points: the scalar definition
+ * and AVX2 versions chosen at run time (same bits: integer arithmetic and
  * an exact conversion).  x86 only for the AVX2 part; elsewhere, and on
- * CPUs without AVX2, the scalar loop runs. */
+ * CPUs without AVX2, the scalar loops run. */
 #include "kernel.h"
+#include "keys.h"
+
+/* ------------------------------------------------------------- scalar */
 
 void zt_fill_1d_scalar(const zt_pattern *p, uint32_t base, uint32_t n, float *out)
 {
@@ -29,156 +32,411 @@ void zt_fill_2d_split_scalar(const zt_pattern *p, uint32_t base, uint32_t n, flo
     }
 }
 
+void zt_fill_dims_1d_scalar(const zt_dims *p, uint32_t q, float *out)
+{
+    unsigned d;
+    for (d = 0; d < 8; ++d) {
+        zt_pattern pat = zt_dims_pattern(p, d);
+        out[d] = zt_pattern_1d(&pat, q);
+    }
+}
+
+void zt_fill_dims_2d_scalar(const zt_dims *p, uint32_t q, float *xs, float *ys)
+{
+    unsigned d;
+    for (d = 0; d < 8; ++d) {
+        zt_pattern pat = zt_dims_pattern(p, d);
+        zt_float2 v = zt_pattern_2d(&pat, q);
+        xs[d] = v.x;
+        ys[d] = v.y;
+    }
+}
+
+void zt_query_1d_scalar(const zt_query_config *c, size_t n, const int32_t *x,
+                        const int32_t *y, const int64_t *q, const int32_t *dim, float *out)
+{
+    size_t e;
+    for (e = 0; e < n; ++e) {
+        zt_pattern pat = zt_query_pattern(c, x[e], y[e], (uint32_t)dim[e]);
+        out[e] = zt_pattern_1d(&pat, (uint32_t)q[e]);
+    }
+}
+
+void zt_query_2d_scalar(const zt_query_config *c, size_t n, const int32_t *x,
+                        const int32_t *y, const int64_t *q, const int32_t *dim,
+                        zt_float2 *out)
+{
+    size_t e;
+    for (e = 0; e < n; ++e) {
+        zt_pattern pat = zt_query_pattern(c, x[e], y[e], (uint32_t)dim[e]);
+        out[e] = zt_pattern_2d(&pat, (uint32_t)q[e]);
+    }
+}
+
+void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
+                         zt_dims *out)
+{
+    unsigned d;
+    for (d = 0; d < 8; ++d) {
+        zt_pattern p = zt_query_pattern(c, x, y, dim0 + d);
+        out->perm[d] = p.k.perm;
+        out->low[d] = p.k.low;
+        out->x[d] = p.k.x;
+        out->y[d] = p.k.y;
+        out->base = p.base;
+    }
+    out->bits = c->bits;
+    out->shuffle = c->shuffle;
+    out->scramble = c->scramble;
+}
+
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define ZT_AVX2 1
 #include <immintrin.h>
 
 #include "low3.h"
 
 #define ZT_TARGET_AVX2 __attribute__((target("avx2")))
+#define V __m256i
+
+static inline ZT_TARGET_AVX2 V set1(uint32_t v)
+{
+    return _mm256_set1_epi32((int)v);
+}
 
 /* Bit reversal of eight words: each byte is reversed by two nibble table
  * lookups (vpshufb), then the bytes of each word are swapped by a third
  * shuffle.  Six instructions instead of the scalar five mask rounds. */
-static inline ZT_TARGET_AVX2 __m256i rev32x8(__m256i v)
+static inline ZT_TARGET_AVX2 V rev32x8(V v)
 {
-    const __m256i nib = _mm256_set1_epi8(0x0f);
+    const V nib = _mm256_set1_epi8(0x0f);
     /* rev4(n) << 4 for the low nibble, rev4(n) for the high nibble */
-    const __m256i lo_tab = _mm256_setr_epi8(
+    const V lo_tab = _mm256_setr_epi8(
         0x00, (char)0x80, 0x40, (char)0xc0, 0x20, (char)0xa0, 0x60, (char)0xe0,
         0x10, (char)0x90, 0x50, (char)0xd0, 0x30, (char)0xb0, 0x70, (char)0xf0,
         0x00, (char)0x80, 0x40, (char)0xc0, 0x20, (char)0xa0, 0x60, (char)0xe0,
         0x10, (char)0x90, 0x50, (char)0xd0, 0x30, (char)0xb0, 0x70, (char)0xf0);
-    const __m256i hi_tab = _mm256_setr_epi8(
+    const V hi_tab = _mm256_setr_epi8(
         0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe, 0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf,
         0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe, 0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf);
-    const __m256i bswap = _mm256_setr_epi8(
+    const V bswap = _mm256_setr_epi8(
         3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12,
         3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12);
-    __m256i lo = _mm256_and_si256(v, nib);
-    __m256i hi = _mm256_and_si256(_mm256_srli_epi16(v, 4), nib);
-    __m256i r = _mm256_or_si256(_mm256_shuffle_epi8(lo_tab, lo),
-                                _mm256_shuffle_epi8(hi_tab, hi));
+    V lo = _mm256_and_si256(v, nib);
+    V hi = _mm256_and_si256(_mm256_srli_epi16(v, 4), nib);
+    V r = _mm256_or_si256(_mm256_shuffle_epi8(lo_tab, lo), _mm256_shuffle_epi8(hi_tab, hi));
     return _mm256_shuffle_epi8(r, bswap);
 }
 
-/* zt_owen_rev on eight words with one key. */
-static inline ZT_TARGET_AVX2 __m256i owen_rev_x8(__m256i x, uint32_t key)
+static inline ZT_TARGET_AVX2 V mul(V a, uint32_t c)
 {
-    x = _mm256_xor_si256(x, _mm256_mullo_epi32(x, _mm256_set1_epi32(0x3d20adea)));
-    x = _mm256_add_epi32(x, _mm256_set1_epi32((int)key));
-    x = _mm256_mullo_epi32(x, _mm256_set1_epi32((int)((key >> 16) | 1u)));
-    x = _mm256_xor_si256(x, _mm256_mullo_epi32(x, _mm256_set1_epi32(0x05526c56)));
-    x = _mm256_xor_si256(x, _mm256_mullo_epi32(x, _mm256_set1_epi32(0x53a22864)));
-    return x;
+    return _mm256_mullo_epi32(a, set1(c));
 }
 
-static inline ZT_TARGET_AVX2 __m256i scramble_x8(int scramble, __m256i r, uint32_t key)
+/* zt_hash32 on eight words. */
+static inline ZT_TARGET_AVX2 V hash32x8(V x)
+{
+    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
+    x = mul(x, 0x7feb352du);
+    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
+    x = mul(x, 0x846ca68bu);
+    return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
+}
+
+/* (key >> 16) | 1, the odd multiplier of both nested hashes. */
+static inline ZT_TARGET_AVX2 V odd_of(V key)
+{
+    return _mm256_or_si256(_mm256_srli_epi32(key, 16), set1(1u));
+}
+
+/* zt_owen_rev on eight words, a key per lane. */
+static inline ZT_TARGET_AVX2 V owen_rev_x8(V x, V key)
+{
+    x = _mm256_xor_si256(x, mul(x, 0x3d20adeau));
+    x = _mm256_add_epi32(x, key);
+    x = _mm256_mullo_epi32(x, odd_of(key));
+    x = _mm256_xor_si256(x, mul(x, 0x05526c56u));
+    return _mm256_xor_si256(x, mul(x, 0x53a22864u));
+}
+
+/* zt_nest_rev on eight words, a key per lane. */
+static inline ZT_TARGET_AVX2 V nest_rev_x8(V x, V key)
+{
+    x = _mm256_add_epi32(x, key);
+    x = _mm256_xor_si256(x, mul(x, 0x3d20adeau));
+    x = _mm256_mullo_epi32(x, odd_of(key));
+    x = _mm256_xor_si256(x, mul(x, 0x05526c56u));
+    return _mm256_xor_si256(x, mul(x, 0x53a22864u));
+}
+
+/* zt_sobol1_rev on eight words. */
+static inline ZT_TARGET_AVX2 V sobol1_rev_x8(V i)
+{
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 1), set1(0x55555555u)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 2), set1(0x33333333u)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 4), set1(0x0f0f0f0fu)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 8), set1(0x00ff00ffu)));
+    return _mm256_xor_si256(i, _mm256_srli_epi32(i, 16));
+}
+
+/* zt_low3_perm(l, f, 3) per lane: bit 2 of l flipped by f's bit 0, bit 1
+ * by f's bit 1 + l2, bit 0 by f's bit 3 + (l >> 1); the node indices as
+ * per-lane shift counts (vpsrlvd). */
+static inline ZT_TARGET_AVX2 V low3_perm_x8(V l, V f)
+{
+    const V one = set1(1u);
+    V l2 = _mm256_srli_epi32(l, 2), l21 = _mm256_srli_epi32(l, 1);
+    V b2 = _mm256_and_si256(_mm256_xor_si256(l2, f), one);
+    V b1 = _mm256_and_si256(
+        _mm256_xor_si256(l21, _mm256_srlv_epi32(f, _mm256_add_epi32(l2, one))), one);
+    V b0 = _mm256_and_si256(
+        _mm256_xor_si256(l, _mm256_srlv_epi32(f, _mm256_add_epi32(l21, set1(3u)))), one);
+    return _mm256_or_si256(_mm256_or_si256(_mm256_slli_epi32(b2, 2), _mm256_slli_epi32(b1, 1)),
+                           b0);
+}
+
+/* zt_pattern_scramble on eight words, a key per lane. */
+static inline ZT_TARGET_AVX2 V scramble_x8(int scramble, V r, V key)
 {
     if (scramble == ZT_SCRAMBLE_OWEN)
         return rev32x8(owen_rev_x8(r, key));
     if (scramble == ZT_SCRAMBLE_XOR)
-        return _mm256_xor_si256(rev32x8(r), _mm256_set1_epi32((int)key));
+        return _mm256_xor_si256(rev32x8(r), key);
     return rev32x8(r);
 }
 
 /* zt_float_exact: (float)(v >> 8) * 2^-24; v >> 8 < 2^24 converts exactly. */
-static inline ZT_TARGET_AVX2 __m256 exact_x8(__m256i v)
+static inline ZT_TARGET_AVX2 __m256 exact_x8(V v)
 {
-    return _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(v, 8)),
-                         _mm256_set1_ps(0x1p-24f));
+    return _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(v, 8)), _mm256_set1_ps(0x1p-24f));
 }
 
-/*
- * The sequence indices of the aligned batch first .. first + 7: the
- * permutation maps it onto the aligned block high * 8 (one scalar hash
- * per batch), and within it by one of the 128 nested 3-bit permutations
- * (a table row).  j = (high << 3) | low[l].  The second Sobol' coordinate
- * is linear over GF(2), so sobol1(j) = sobol1(high << 3) ^ sobol1(low[l]),
- * the second part from a table too.  Needs first % 8 == 0, bits >= 3.
- */
-typedef struct batch_index {
-    __m256i j, y; /* sequence index; its second coordinate, reversed */
-} batch_index;
-
-static inline ZT_TARGET_AVX2 batch_index index_x8(const zt_pattern *p, uint32_t first)
+/* zt_index_perm for bits >= 3, the index g and both keys per lane:
+ * hi = g >> 3 reversed to the top, nested-hashed, back down; the low
+ * three bits by the flips hashed from (hi, kl). */
+static inline ZT_TARGET_AVX2 V index_perm_x8(V g, V kp, V kl, unsigned bits)
 {
-    uint32_t hi = first >> 3, high = hi, f = 0;
-    batch_index r;
-    __m256i low, low_y;
-    if (p->shuffle) {
-        high = zt_owen_index(hi, p->k.perm, p->bits - 3u);
-        f = zt_low3_flips(p->k.perm, hi);
+    V hi = _mm256_srli_epi32(g, 3), high = _mm256_setzero_si256();
+    V f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hash32x8(hi), kl)), set1(0x7fu));
+    if (bits > 3u) {
+        __m128i up = _mm_cvtsi32_si128((int)(35u - bits)); /* 32 - (bits - 3) */
+        high = _mm256_srl_epi32(rev32x8(nest_rev_x8(rev32x8(_mm256_sll_epi32(hi, up)), kp)), up);
     }
-    low = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_table[f]));
-    low_y = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_sobol1[f]));
-    r.j = _mm256_or_si256(_mm256_set1_epi32((int)(high << 3)), low);
-    r.y = _mm256_xor_si256(_mm256_set1_epi32((int)zt_sobol1_rev(high << 3)), low_y);
-    return r;
+    return _mm256_or_si256(_mm256_slli_epi32(high, 3),
+                           low3_perm_x8(_mm256_and_si256(g, set1(7u)), f));
 }
 
-static inline ZT_TARGET_AVX2 void batch_1d(const zt_pattern *p, uint32_t first,
-                                           float *o)
+static inline ZT_TARGET_AVX2 V loadu(const uint32_t *p)
 {
-    batch_index b = index_x8(p, first);
-    _mm256_storeu_ps(o, exact_x8(scramble_x8(p->scramble, b.j, p->k.x)));
+    return _mm256_loadu_si256((const V *)(const void *)p);
 }
 
-static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base,
-                                            uint32_t n, float *out)
+static inline ZT_TARGET_AVX2 void store_ps(float *o, __m256 v)
 {
-    uint32_t e = 0;
-    if (base % 8 != 0)
-        return 0; /* batches are aligned blocks (always so in PIXEL mode) */
-    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
-        batch_1d(p, base + e, out + e);
-    return e;
+    _mm256_storeu_ps(o, v);
 }
 
-static inline ZT_TARGET_AVX2 void batch_2d(const zt_pattern *p, uint32_t first,
-                                           float *o)
+/* Eight (x, y) pairs interleaved into o[0..15]. */
+static inline ZT_TARGET_AVX2 void store_xy(float *o, __m256 fx, __m256 fy)
 {
-    batch_index b = index_x8(p, first);
-    __m256 fx = exact_x8(scramble_x8(p->scramble, b.j, p->k.x));
-    __m256 fy = exact_x8(scramble_x8(p->scramble, b.y, p->k.y));
-    /* interleave: unpack within 128-bit halves, then regroup halves */
     __m256 lo = _mm256_unpacklo_ps(fx, fy); /* x0 y0 x1 y1 | x4 y4 x5 y5 */
     __m256 hi = _mm256_unpackhi_ps(fx, fy); /* x2 y2 x3 y3 | x6 y6 x7 y7 */
     _mm256_storeu_ps(o, _mm256_permute2f128_ps(lo, hi, 0x20));
     _mm256_storeu_ps(o + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
 }
 
-/* The same eight points with x and y to separate arrays (the sampler's
- * block cache): no interleaving shuffles. */
-static inline ZT_TARGET_AVX2 void batch_2d_split(const zt_pattern *p, uint32_t first,
-                                                 float *xs, float *ys)
+/* --------------------------------------- one pattern, consecutive points */
+
+/*
+ * The sequence indices of the aligned batch g .. g + 7 (g = base | first):
+ * the permutation maps it onto the aligned block high * 8 (one scalar
+ * hash per batch), and within it by one of the 128 nested 3-bit
+ * permutations (a table row).  j = (high << 3) | low[l].  The second
+ * Sobol' coordinate is linear over GF(2), so sobol1(j) = sobol1(high << 3)
+ * ^ sobol1(low[l]), the second part from a table too.  Needs g % 8 == 0,
+ * bits >= 3.
+ */
+typedef struct batch_index {
+    V j, y; /* sequence index; its second coordinate, reversed */
+} batch_index;
+
+static inline ZT_TARGET_AVX2 batch_index index_x8(const zt_pattern *p, uint32_t first)
 {
-    batch_index b = index_x8(p, first);
-    _mm256_storeu_ps(xs, exact_x8(scramble_x8(p->scramble, b.j, p->k.x)));
-    _mm256_storeu_ps(ys, exact_x8(scramble_x8(p->scramble, b.y, p->k.y)));
+    uint32_t g = p->base | first, hi = g >> 3, high = hi, f = 0;
+    batch_index r;
+    V low, low_y;
+    if (p->shuffle) {
+        high = p->bits > 3u ? zt_index_high(hi, p->k.perm, p->bits - 3u) : 0u;
+        f = zt_low3_flips(zt_hash32(hi), p->k.low);
+    }
+    low = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_table[f]));
+    low_y = _mm256_cvtepu8_epi32(
+        _mm_loadl_epi64((const __m128i *)(const void *)zt_low3_sobol1[f]));
+    r.j = _mm256_or_si256(set1(high << 3), low);
+    r.y = _mm256_xor_si256(set1(zt_sobol1_rev(high << 3)), low_y);
+    return r;
 }
 
-static ZT_TARGET_AVX2 uint32_t fill_2d_split_avx2(const zt_pattern *p, uint32_t base,
-                                                  uint32_t n, float *xs, float *ys)
+/* The batches cover aligned blocks of eight; the caller's range must
+ * start on one (always so in PIXEL mode).  They return how many points
+ * they wrote; the scalar loop does the rest. */
+static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base, uint32_t n,
+                                            float *out)
 {
     uint32_t e = 0;
-    if (base % 8 != 0)
+    V kx = set1(p->k.x);
+    if ((p->base | base) % 8 != 0 || p->bits < 3)
         return 0;
     for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
-        batch_2d_split(p, base + e, xs + e, ys + e);
+        store_ps(out + e, exact_x8(scramble_x8(p->scramble, index_x8(p, base + e).j, kx)));
     return e;
 }
 
-static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base,
-                                            uint32_t n, zt_float2 *out)
+static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base, uint32_t n,
+                                            float *out, float *ys)
 {
     uint32_t e = 0;
-    if (base % 8 != 0)
-        return 0; /* batches are aligned blocks (always so in PIXEL mode) */
-    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
-        batch_2d(p, base + e, &out[e].x);
+    V kx = set1(p->k.x), ky = set1(p->k.y);
+    if ((p->base | base) % 8 != 0 || p->bits < 3)
+        return 0;
+    for (; n - e >= 8; e += 8) {
+        batch_index b = index_x8(p, base + e);
+        __m256 fx = exact_x8(scramble_x8(p->scramble, b.j, kx));
+        __m256 fy = exact_x8(scramble_x8(p->scramble, b.y, ky));
+        if (ys) { /* x and y to separate arrays: no interleaving */
+            store_ps(out + e, fx);
+            store_ps(ys + e, fy);
+        } else {
+            store_xy(out + 2 * (size_t)e, fx, fy);
+        }
+    }
     return e;
 }
+
+/* --------------------------------------- one point, eight patterns */
+
+/* The eight indices of point q: g and its high part are the same in every
+ * lane, the keys differ. */
+static inline ZT_TARGET_AVX2 V dims_index_x8(const zt_dims *p, uint32_t q)
+{
+    uint32_t g = p->base | q, hi = g >> 3;
+    V f, high = _mm256_setzero_si256();
+    if (!p->shuffle)
+        return set1(g);
+    f = _mm256_and_si256(hash32x8(_mm256_xor_si256(set1(zt_hash32(hi)), loadu(p->low))),
+                         set1(0x7fu));
+    if (p->bits > 3u) {
+        unsigned nb = p->bits - 3u;
+        high = _mm256_srl_epi32(
+            rev32x8(nest_rev_x8(set1(zt_reverse32(hi << (32u - nb))), loadu(p->perm))),
+            _mm_cvtsi32_si128((int)(32u - nb)));
+    }
+    return _mm256_or_si256(_mm256_slli_epi32(high, 3), low3_perm_x8(set1(g & 7u), f));
+}
+
+/* ----------------------------------------------- independent queries */
+
+/* zt_spread_bits on eight words. */
+static inline ZT_TARGET_AVX2 V spread_x8(V x)
+{
+    x = _mm256_and_si256(x, set1(0xffffu));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 8)), set1(0x00ff00ffu));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 4)), set1(0x0f0f0f0fu));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 2)), set1(0x33333333u));
+    return _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 1)), set1(0x55555555u));
+}
+
+/* Eight int64 indices (already checked < 2^32) as 32-bit lanes. */
+static inline ZT_TARGET_AVX2 V load_index_x8(const int64_t *q)
+{
+    const V pick = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    V a = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const V *)(const void *)q), pick);
+    V b = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const V *)(const void *)(q + 4)),
+                                      pick);
+    return _mm256_permute2x128_si256(a, b, 0x20); /* the low words of both */
+}
+
+typedef struct query_x8 {
+    V j, kx, ky; /* sequence index, scramble keys */
+} query_x8;
+
+/* zt_query_pattern and zt_pattern_index for eight queries (keys.h):
+ * the keys hashed from tile or pixel and dimension, the Morton base. */
+static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
+                                                     const int32_t *x, const int32_t *y,
+                                                     const int64_t *q, const int32_t *dim,
+                                                     int want_y)
+{
+    V vx = loadu((const uint32_t *)(const void *)x), vy = loadu((const uint32_t *)(const void *)y);
+    V vd = loadu((const uint32_t *)(const void *)dim), g = load_index_x8(q);
+    V X = vx, Y = vy, u, v, kp;
+    query_x8 r;
+    if (c->blue) {
+        __m128i t = _mm_cvtsi32_si128((int)c->blue_shift);
+        X = _mm256_srl_epi32(vx, t);
+        Y = _mm256_srl_epi32(vy, t);
+        if (c->blue_shift) {
+            V mask = set1((1u << c->blue_shift) - 1u);
+            V m = _mm256_or_si256(spread_x8(_mm256_and_si256(vx, mask)),
+                                  _mm256_slli_epi32(spread_x8(_mm256_and_si256(vy, mask)), 1));
+            g = _mm256_or_si256(g, _mm256_sll_epi32(m, _mm_cvtsi32_si128((int)c->pixel_bits)));
+        }
+    }
+    u = hash32x8(_mm256_xor_si256(X, hash32x8(_mm256_xor_si256(vd, set1(c->words[0])))));
+    v = hash32x8(_mm256_xor_si256(Y, hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
+    kp = hash32x8(_mm256_xor_si256(u, v));
+    r.kx = hash32x8(_mm256_add_epi32(u, v));
+    r.ky = want_y ? hash32x8(_mm256_xor_si256(r.kx, set1(ZT_KEY_C_Y))) : r.kx;
+    r.j = c->shuffle ? index_perm_x8(g, kp, hash32x8(_mm256_xor_si256(kp, set1(ZT_KEY_C_LOW))),
+                                     c->bits)
+                     : g;
+    return r;
+}
+
+/* zt_keys_of for eight dimensions of one pixel or tile. */
+static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, uint32_t Y,
+                                          uint32_t dim0, zt_dims *out)
+{
+    V vd = _mm256_add_epi32(set1(dim0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    V u = hash32x8(_mm256_xor_si256(set1(X), hash32x8(_mm256_xor_si256(vd, set1(c->words[0])))));
+    V v = hash32x8(_mm256_xor_si256(set1(Y), hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
+    V kp = hash32x8(_mm256_xor_si256(u, v)), kx = hash32x8(_mm256_add_epi32(u, v));
+    _mm256_storeu_si256((V *)(void *)out->perm, kp);
+    _mm256_storeu_si256((V *)(void *)out->low, hash32x8(_mm256_xor_si256(kp, set1(ZT_KEY_C_LOW))));
+    _mm256_storeu_si256((V *)(void *)out->x, kx);
+    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_xor_si256(kx, set1(ZT_KEY_C_Y))));
+}
+
+static ZT_TARGET_AVX2 size_t query_1d_avx2(const zt_query_config *c, size_t n,
+                                           const int32_t *x, const int32_t *y,
+                                           const int64_t *q, const int32_t *dim, float *out)
+{
+    size_t e = 0;
+    if (c->bits < 3 && c->shuffle)
+        return 0;
+    for (; n - e >= 8; e += 8) {
+        query_x8 r = query_index_x8(c, x + e, y + e, q + e, dim + e, 0);
+        store_ps(out + e, exact_x8(scramble_x8(c->scramble, r.j, r.kx)));
+    }
+    return e;
+}
+
+static ZT_TARGET_AVX2 size_t query_2d_avx2(const zt_query_config *c, size_t n,
+                                           const int32_t *x, const int32_t *y,
+                                           const int64_t *q, const int32_t *dim,
+                                           zt_float2 *out)
+{
+    size_t e = 0;
+    if (c->bits < 3 && c->shuffle)
+        return 0;
+    for (; n - e >= 8; e += 8) {
+        query_x8 r = query_index_x8(c, x + e, y + e, q + e, dim + e, 1);
+        store_xy(&out[e].x, exact_x8(scramble_x8(c->scramble, r.j, r.kx)),
+                 exact_x8(scramble_x8(c->scramble, sobol1_rev_x8(r.j), r.ky)));
+    }
+    return e;
+}
+
+/* --------------------------------------------------------- dispatch */
 
 static int have_avx2(void)
 {
@@ -200,7 +458,7 @@ int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *o
     uint32_t done;
     if (!have_avx2())
         return 0;
-    done = fill_2d_avx2(p, base, n, out);
+    done = fill_2d_avx2(p, base, n, &out[0].x, NULL);
     zt_fill_2d_scalar(p, base + done, n - done, out + done);
     return 1;
 }
@@ -211,8 +469,78 @@ int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float 
     uint32_t done;
     if (!have_avx2())
         return 0;
-    done = fill_2d_split_avx2(p, base, n, xs, ys);
+    done = fill_2d_avx2(p, base, n, xs, ys);
     zt_fill_2d_split_scalar(p, base + done, n - done, xs + done, ys + done);
+    return 1;
+}
+
+static ZT_TARGET_AVX2 void dims_1d_avx2(const zt_dims *p, uint32_t q, float *out)
+{
+    store_ps(out, exact_x8(scramble_x8(p->scramble, dims_index_x8(p, q), loadu(p->x))));
+}
+
+static ZT_TARGET_AVX2 void dims_2d_avx2(const zt_dims *p, uint32_t q, float *xs, float *ys)
+{
+    V j = dims_index_x8(p, q);
+    store_ps(xs, exact_x8(scramble_x8(p->scramble, j, loadu(p->x))));
+    store_ps(ys, exact_x8(scramble_x8(p->scramble, sobol1_rev_x8(j), loadu(p->y))));
+}
+
+int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out)
+{
+    if (!have_avx2() || (p->shuffle && p->bits < 3u))
+        return 0;
+    dims_1d_avx2(p, q, out);
+    return 1;
+}
+
+int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys)
+{
+    if (!have_avx2() || (p->shuffle && p->bits < 3u))
+        return 0;
+    dims_2d_avx2(p, q, xs, ys);
+    return 1;
+}
+
+int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
+                      zt_dims *out)
+{
+    uint32_t X = (uint32_t)x, Y = (uint32_t)y;
+    if (!have_avx2())
+        return 0;
+    out->base = 0;
+    if (c->blue) {
+        X >>= c->blue_shift;
+        Y >>= c->blue_shift;
+        if (c->blue_shift)
+            out->base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
+    }
+    keys_dims_avx2(c, X, Y, dim0, out);
+    out->bits = c->bits;
+    out->shuffle = c->shuffle;
+    out->scramble = c->scramble;
+    return 1;
+}
+
+int zt_query_1d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, float *out)
+{
+    size_t done;
+    if (!have_avx2())
+        return 0;
+    done = query_1d_avx2(c, n, x, y, q, dim, out);
+    zt_query_1d_scalar(c, n - done, x + done, y + done, q + done, dim + done, out + done);
+    return 1;
+}
+
+int zt_query_2d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, zt_float2 *out)
+{
+    size_t done;
+    if (!have_avx2())
+        return 0;
+    done = query_2d_avx2(c, n, x, y, q, dim, out);
+    zt_query_2d_scalar(c, n - done, x + done, y + done, q + done, dim + done, out + done);
     return 1;
 }
 #else
@@ -234,6 +562,39 @@ int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float 
     (void)p, (void)base, (void)n, (void)xs, (void)ys;
     return 0;
 }
+
+int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out)
+{
+    (void)p, (void)q, (void)out;
+    return 0;
+}
+
+int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys)
+{
+    (void)p, (void)q, (void)xs, (void)ys;
+    return 0;
+}
+
+int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
+                      zt_dims *out)
+{
+    (void)c, (void)x, (void)y, (void)dim0, (void)out;
+    return 0;
+}
+
+int zt_query_1d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, float *out)
+{
+    (void)c, (void)n, (void)x, (void)y, (void)q, (void)dim, (void)out;
+    return 0;
+}
+
+int zt_query_2d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, zt_float2 *out)
+{
+    (void)c, (void)n, (void)x, (void)y, (void)q, (void)dim, (void)out;
+    return 0;
+}
 #endif
 
 void zt_fill_1d(const zt_pattern *p, uint32_t base, uint32_t n, float *out)
@@ -253,4 +614,36 @@ void zt_fill_2d_split(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
 {
     if (n < 8 || !zt_fill_2d_split_simd(p, base, n, xs, ys))
         zt_fill_2d_split_scalar(p, base, n, xs, ys);
+}
+
+void zt_fill_dims_1d(const zt_dims *p, uint32_t q, float *out)
+{
+    if (!zt_fill_dims_1d_simd(p, q, out))
+        zt_fill_dims_1d_scalar(p, q, out);
+}
+
+void zt_fill_dims_2d(const zt_dims *p, uint32_t q, float *xs, float *ys)
+{
+    if (!zt_fill_dims_2d_simd(p, q, xs, ys))
+        zt_fill_dims_2d_scalar(p, q, xs, ys);
+}
+
+void zt_keys_dims(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0, zt_dims *out)
+{
+    if (!zt_keys_dims_simd(c, x, y, dim0, out))
+        zt_keys_dims_scalar(c, x, y, dim0, out);
+}
+
+void zt_query_1d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                 const int64_t *q, const int32_t *dim, float *out)
+{
+    if (n < 8 || !zt_query_1d_simd(c, n, x, y, q, dim, out))
+        zt_query_1d_scalar(c, n, x, y, q, dim, out);
+}
+
+void zt_query_2d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                 const int64_t *q, const int32_t *dim, zt_float2 *out)
+{
+    if (n < 8 || !zt_query_2d_simd(c, n, x, y, q, dim, out))
+        zt_query_2d_scalar(c, n, x, y, q, dim, out);
 }

@@ -25,7 +25,7 @@ void zt_options_init(zt_options *o)
     } while (0)
 
 #define ZT_KNOWN_FLAGS \
-    (ZT_FLAG_EXACT_SPP | ZT_FLAG_NO_SHUFFLE | ZT_FLAG_FALLBACK_X_FIRST)
+    (ZT_FLAG_EXACT_SPP | ZT_FLAG_NO_SHUFFLE | ZT_FLAG_FALLBACK_X_FIRST | ZT_FLAG_BLUE_NOISE)
 
 zt_status zt_options_read(const zt_options *in, zt_options *out,
                           int64_t *rounded_from)
@@ -90,7 +90,8 @@ zt_status zt_options_read(const zt_options *in, zt_options *out,
     if (out->mode == ZT_MODE_PBRT3) {
         if (out->scramble == ZT_SCRAMBLE_DEFAULT)
             out->scramble = ZT_SCRAMBLE_XOR;
-        if (out->scramble != ZT_SCRAMBLE_XOR || out->seed != 0)
+        if (out->scramble != ZT_SCRAMBLE_XOR || out->seed != 0 ||
+            (out->flags & ZT_FLAG_BLUE_NOISE))
             return ZT_ERR_UNSUPPORTED;
     } else if (out->scramble == ZT_SCRAMBLE_DEFAULT) {
         out->scramble = ZT_SCRAMBLE_OWEN;

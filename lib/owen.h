@@ -1,5 +1,5 @@
 /* owen.h - hash-based Owen (nested uniform) scrambling, the nested index
- * permutation, and the seed hashing of PIXEL mode. */
+ * permutation (the shuffle), and the hashes of PIXEL mode. */
 #ifndef ZT_OWEN_H
 #define ZT_OWEN_H
 
@@ -44,16 +44,42 @@ static inline uint32_t zt_owen32(uint32_t v, uint32_t key)
     return zt_reverse32(zt_owen_rev(zt_reverse32(v), key));
 }
 
-/* Owen's nested permutation of the indices [0, 2^bits) by the hash:
- * bit b of the result is i's bit b flipped by a function of i's bits
- * above b.  0 <= bits <= 32. */
-static inline uint32_t zt_owen_index(uint32_t i, uint32_t key, unsigned bits)
+/* A 32-bit integer hash, a bijection with full avalanche (the "lowbias32"
+ * constants of Chris Wellons' hash-prospector, a published search for
+ * such hashes).  The keys of PIXEL mode and the flips of the shuffle's
+ * low levels come from it: 32-bit words, so that eight of them are
+ * hashed at once in an AVX2 register. */
+static inline uint32_t zt_hash32(uint32_t x)
 {
-    if (bits == 0)
-        return 0;
-    /* zt_owen32 flips bit b by the bits above b only; shifting the index
-     * to the top makes the low (32 - bits) garbage bits fall off again. */
-    return zt_owen32(i << (32u - bits), key) >> (32u - bits);
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+/*
+ * The nested hash of the sample-order shuffle, in the bit-reversed domain
+ * (bit c flipped by a function of bits 0..c-1 only): zt_owen_rev's steps
+ * with the key added first.  The difference matters for indices: a small
+ * index, bit-reversed, has its digits at the top of the word and zeros
+ * below, and an x ^= x * c on zeros is zero, so in zt_owen_rev the first
+ * step does nothing there and two keys give related permutations.  Adding
+ * the key first puts key bits under the digits, which every later step
+ * carries upward.  Measured (tests/test_shuffle.c builds the model): the
+ * pairs of dimensions whose points fill few cells of a grid occur as often
+ * as with independent random flips, where zt_owen_rev's order gave 2.6x to
+ * 5x as many.
+ */
+static inline uint32_t zt_nest_rev(uint32_t x, uint32_t key)
+{
+    x += key;
+    x ^= x * 0x3d20adeau;
+    x *= (key >> 16) | 1u;
+    x ^= x * 0x05526c56u;
+    x ^= x * 0x53a22864u;
+    return x;
 }
 
 /* The nested permutation of the L <= 3 low bits of an index: level t
@@ -71,27 +97,39 @@ static inline uint32_t zt_low3_perm(uint32_t l, uint32_t f, unsigned L)
     return out;
 }
 
-/* The flip decisions of the low three levels below prefix hi. */
-static inline uint32_t zt_low3_flips(uint32_t key, uint32_t hi)
+/* The flip decisions of the low three levels below prefix hi: 7 bits of a
+ * strong hash of (hi, key).  zt_hash32(hi) is the same for every key, so
+ * the batches that share hi (all dimensions of one sample) hash it once. */
+static inline uint32_t zt_low3_flips(uint32_t hashed_hi, uint32_t key)
 {
-    return (uint32_t)zt_mix64(((uint64_t)key << 32) | hi) & 0x7fu;
+    return zt_hash32(hashed_hi ^ key) & 0x7fu;
+}
+
+/* The bits above the low three: the nested hash of hi (0 <= hi < 2^nb,
+ * 1 <= nb <= 29), its digits moved to the top of the word so that the
+ * garbage bits below fall off again. */
+static inline uint32_t zt_index_high(uint32_t hi, uint32_t key, unsigned nb)
+{
+    return zt_reverse32(zt_nest_rev(zt_reverse32(hi << (32u - nb)), key)) >> (32u - nb);
 }
 
 /*
  * The sample-order shuffle: a nested uniform permutation of [0, 2^bits)
  * (Burley 2020's "shuffle"), so every aligned block of 2^m indices maps
- * onto an aligned block of 2^m indices.  Built in two parts so that the
- * eight indices of an aligned block share the expensive one:
- *   the bits above the low L = min(bits, 3): zt_owen_index of i >> L;
- *   the low L bits: zt_low3_perm with flips hashed from (key, i >> L).
+ * onto an aligned block of 2^m indices.  Two parts, so that the eight
+ * indices of an aligned block share the dearer one:
+ *   the bits above the low L = min(bits, 3): zt_index_high (key kp);
+ *   the low L bits: zt_low3_perm with flips hashed from (hi, kl).
  * Each flip decision depends only on the bits above it, as nesting asks.
+ * 0 <= bits <= 32; i < 2^bits.
  */
-static inline uint32_t zt_index_perm(uint32_t i, uint32_t key, unsigned bits)
+static inline uint32_t zt_index_perm(uint32_t i, uint32_t kp, uint32_t kl, unsigned bits)
 {
     unsigned L = bits < 3u ? bits : 3u;
-    uint32_t hi = L < 32u ? i >> L : 0u; /* L <= 3 */
-    uint32_t high = zt_owen_index(hi, key, bits - L);
-    return (high << L) | zt_low3_perm(i & ((1u << L) - 1u), zt_low3_flips(key, hi), L);
+    uint32_t hi = i >> L; /* L <= 3 */
+    uint32_t high = bits > L ? zt_index_high(hi, kp, bits - L) : 0u;
+    return (high << L) |
+           zt_low3_perm(i & ((1u << L) - 1u), zt_low3_flips(zt_hash32(hi), kl), L);
 }
 
 /* Second Sobol' coordinate of index i, in the bit-reversed domain.  Its

@@ -2,12 +2,13 @@
  * (0,2)-sequence over the pixel's samples, computed on demand.
  *
  * The value of sample i in dimension d of pixel (x, y) is a pure function
- * of (seed, x, y, kind, d, i) (arrays: also of the array's size and spp):
+ * of (seed, x, y, kind, d, i) (arrays: also of the array's size and spp;
+ * blue noise: also of spp):
  *
- *   keys   = hash(seed, x, y, kind, d)          three 32-bit keys
- *   j      = nested uniform permutation of i    (key 0; "shuffle")
+ *   keys   = hash(seed, x, y, kind, d)          four 32-bit keys (keys.h)
+ *   j      = nested uniform permutation of i    ("shuffle"; owen.h)
  *   v      = Sobol' point j: x = VdC(j), y = second Sobol' coordinate
- *   v'     = Owen (keys 1, 2) / XOR / no scramble of v
+ *   v'     = Owen / XOR / no scramble of v
  *   float  = top 24 bits of v', truncated       (zt_float_exact)
  *
  * The permutation maps every aligned block of 2^m indices onto an aligned
@@ -16,57 +17,71 @@
  * every aligned power-of-two block of a pixel's samples is a net, on the
  * floats, in every dimension, and no state is needed: random access is
  * O(1) and a dimension nobody asks for costs nothing.
+ *
+ * ZT_FLAG_BLUE_NOISE (Ahmed and Wonka 2020, the idea of pbrt-v4's
+ * ZSobolSampler): the keys are those of the pixel's tile of 2^t x 2^t
+ * pixels, and sample i of the pixel at Morton place m of the tile is
+ * point (m << log2 spp) | i of the tile's sequence, permuted as above
+ * over all its bits.  A pixel's samples are still an aligned block, so
+ * still nets; and the 2^k pixels of an aligned Morton block share an
+ * aligned block of the sequence, so together they are a net too: their
+ * errors cancel, which moves the image's error to high frequencies.
  */
 #include <stdlib.h>
+#include <string.h>
 
 #include "internal.h"
 #include "kernel.h"
+#include "keys.h"
 #include "pixel.h"
 
-/* Hash domains: what a key is for. */
-enum { DOMAIN_1D = 0, DOMAIN_2D = 1, DOMAIN_1D_ARRAY = 2, DOMAIN_2D_ARRAY = 3 };
+/* Arrays of at most this many points keep a block of ZT_BLOCK samples;
+ * larger ones compute one sample's points per get. */
+enum { ZT_ARRAY_BLOCK_MAX = 64 };
 
-static uint64_t seed_key_of(uint64_t seed)
+typedef struct pixel_array {
+    zt_query_config cfg; /* domain, bits = log2(spp * n) (+ the tile's) */
+    int32_t n;
+    uint32_t block;      /* samples per fill: ZT_BLOCK, or 1 */
+    zt_pattern pat;      /* the current pixel's, when keyed */
+    int keyed;
+    uint32_t tag;        /* which block buf holds (0: none) */
+    void *buf;           /* block * n values (at least one) */
+} pixel_array;
+
+typedef struct pixel_data {
+    zt_query_config cfg[2]; /* 1D, 2D dimensions */
+    uint32_t words[8];      /* the seed's (keys.h) */
+    unsigned spp_bits;      /* log2(spp) */
+    int32_t cap[2];
+    pixel_array *arr[2];    /* 1D, 2D arrays, in request order */
+    zt_cache cache;         /* s->cache points here */
+} pixel_data;
+
+/* The configuration of a domain, for patterns whose pixel part has
+ * pixel_bits bits. */
+static zt_query_config config_of(const zt_sampler *s, const uint32_t *words, int domain,
+                                 unsigned pixel_bits, int array)
 {
-    return zt_mix64(seed ^ 0x5a7e3d2c1b0a9f8eULL);
+    zt_query_config c;
+    c.words[0] = words[2 * domain];
+    c.words[1] = words[2 * domain + 1];
+    c.blue = (s->opt.flags & ZT_FLAG_BLUE_NOISE) != 0;
+    c.pixel_bits = pixel_bits;
+    c.blue_shift = c.blue ? zt_blue_shift(pixel_bits) : 0u;
+    /* dimensions: the whole 32-bit range (values then do not depend on
+     * spp); arrays and blue noise: just the points there are */
+    c.bits = c.blue ? 2u * c.blue_shift + pixel_bits : array ? pixel_bits : 32u;
+    c.shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
+    c.scramble = s->opt.scramble;
+    return c;
 }
 
-static uint64_t pixel_key_of(uint64_t seed_key, int32_t x, int32_t y)
+static void configure(const zt_sampler *s, pixel_data *p, uint64_t seed)
 {
-    uint64_t xy = (uint64_t)(uint32_t)x | ((uint64_t)(uint32_t)y << 32);
-    return zt_mix64(seed_key ^ zt_mix64(xy + 0x9e3779b97f4a7c15ULL));
-}
-
-/* The pattern of one dimension (or array) of the pixel whose key is
- * pixel_key. */
-static zt_pattern pattern_at(const zt_sampler *s, uint64_t pixel_key,
-                             unsigned domain, uint32_t dim, unsigned bits)
-{
-    uint64_t d = ((uint64_t)domain << 32) | dim;
-    uint64_t h = zt_mix64(pixel_key + d * 0x9e3779b97f4a7c15ULL);
-    uint64_t g = zt_mix64(h ^ 0xd1b54a32d192ed03ULL);
-    zt_pattern pat;
-    pat.k.perm = (uint32_t)h;
-    pat.k.x = (uint32_t)(h >> 32);
-    pat.k.y = (uint32_t)g;
-    pat.bits = bits;
-    pat.shuffle = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
-    pat.scramble = s->opt.scramble;
-    return pat;
-}
-
-/* The pattern of one dimension (or array) of the current pixel. */
-static zt_pattern pattern_of(const zt_sampler *s, unsigned domain,
-                             uint32_t dim, unsigned bits)
-{
-    return pattern_at(s, ((const pixel_data *)s->data)->pixel_key, domain, dim, bits);
-}
-
-/* The samples [8b, 8b + 8) of the pixel that hold sample i. */
-static uint32_t block_count(const zt_sampler *s, uint32_t base)
-{
-    uint64_t left = (uint64_t)s->opt.samples_per_pixel - base;
-    return left < ZT_BLOCK ? (uint32_t)left : ZT_BLOCK;
+    zt_seed_words(seed, p->words);
+    p->cfg[0] = config_of(s, p->words, ZT_DOMAIN_1D, p->spp_bits, 0);
+    p->cfg[1] = config_of(s, p->words, ZT_DOMAIN_2D, p->spp_bits, 0);
 }
 
 /* ------------------------------------------------------------ the mode */
@@ -77,11 +92,11 @@ static void pixel_free(pixel_data *p, int32_t n1, int32_t n2)
     if (!p)
         return;
     for (i = 0; i < n1; ++i)
-        free(p->b1d[i]);
+        free(p->arr[0][i].buf);
     for (i = 0; i < n2; ++i)
-        free(p->b2d[i]);
-    free(p->b1d);
-    free(p->b2d);
+        free(p->arr[1][i].buf);
+    free(p->arr[0]);
+    free(p->arr[1]);
     free(p);
 }
 
@@ -90,8 +105,8 @@ static zt_status pixel_create(zt_sampler *s)
     pixel_data *p = (pixel_data *)calloc(1, sizeof *p);
     if (!p)
         return ZT_ERR_OUT_OF_MEMORY;
-    p->seed_key = seed_key_of(s->opt.seed);
     p->spp_bits = zt_log2_pow2((uint64_t)s->opt.samples_per_pixel);
+    configure(s, p, s->opt.seed);
     s->data = p;
     s->cache = &p->cache;
     return ZT_OK;
@@ -103,48 +118,50 @@ static void pixel_destroy(zt_sampler *s)
     s->data = NULL;
 }
 
-static size_t buffer_bytes(int kind, int32_t n)
+/* An array of n values of kind (1 or 2), index idx, for spp 2^spp_bits:
+ * its configuration and buffer.  On failure nothing is left allocated. */
+static zt_status array_init(const zt_sampler *s, const pixel_data *p, pixel_array *a,
+                            int kind, int32_t idx, int32_t n)
 {
     size_t elem = kind == 1 ? sizeof(float) : sizeof(zt_float2);
-    return (n > 0 ? (size_t)n : 1u) * elem;
+    unsigned log_n = n > 0 ? zt_log2_pow2((uint64_t)n) : 0u;
+    (void)idx;
+    memset(a, 0, sizeof *a);
+    a->n = n;
+    a->block = n > 0 && n <= ZT_ARRAY_BLOCK_MAX ? ZT_BLOCK : 1u;
+    /* bits <= 32 by the request limit spp * n <= 2^32 */
+    a->cfg = config_of(s, p->words, kind == 1 ? ZT_DOMAIN_1D_ARRAY : ZT_DOMAIN_2D_ARRAY,
+                       p->spp_bits + log_n, 1);
+    a->buf = calloc((size_t)a->block * (size_t)(n > 0 ? n : 1), elem);
+    return a->buf ? ZT_OK : ZT_ERR_OUT_OF_MEMORY;
 }
 
-static zt_status pixel_clone(const zt_sampler *src, zt_sampler *dst,
-                             uint64_t seed)
+static zt_status pixel_clone(const zt_sampler *src, zt_sampler *dst, uint64_t seed)
 {
     const pixel_data *p = (const pixel_data *)src->data;
     pixel_data *q = (pixel_data *)calloc(1, sizeof *q);
-    int32_t i, n1 = src->n_arrays[0], n2 = src->n_arrays[1];
+    int k;
     if (!q)
         return ZT_ERR_OUT_OF_MEMORY;
     q->spp_bits = p->spp_bits;
-    q->seed_key = seed_key_of(seed);
-    q->pixel_key = pixel_key_of(q->seed_key, src->px, src->py);
-    q->b1d = (float **)calloc((size_t)(n1 ? n1 : 1), sizeof(float *));
-    q->b2d = (zt_float2 **)calloc((size_t)(n2 ? n2 : 1), sizeof(zt_float2 *));
-    q->cap[0] = n1;
-    q->cap[1] = n2;
-    if (!q->b1d || !q->b2d) {
-        pixel_free(q, 0, 0);
-        return ZT_ERR_OUT_OF_MEMORY;
-    }
+    dst->opt.seed = seed;
+    configure(dst, q, seed);
     /* Buffers hold values of the current sample only: recompute, not copy
      * (the clone's seed differs).  Each is filled again by its get. */
-    for (i = 0; i < n1; ++i) {
-        q->b1d[i] = (float *)calloc(1, buffer_bytes(1, src->array_size[0][i]));
-        if (!q->b1d[i]) {
-            pixel_free(q, i, 0);
+    for (k = 0; k < 2; ++k) {
+        int32_t i, n = src->n_arrays[k];
+        q->arr[k] = (pixel_array *)calloc((size_t)(n ? n : 1), sizeof(pixel_array));
+        q->cap[k] = n;
+        if (!q->arr[k]) {
+            pixel_free(q, k > 0 ? src->n_arrays[0] : 0, 0);
             return ZT_ERR_OUT_OF_MEMORY;
         }
+        for (i = 0; i < n; ++i)
+            if (array_init(dst, q, &q->arr[k][i], k + 1, i, src->array_size[k][i]) != ZT_OK) {
+                pixel_free(q, k == 0 ? i : src->n_arrays[0], k == 1 ? i : 0);
+                return ZT_ERR_OUT_OF_MEMORY;
+            }
     }
-    for (i = 0; i < n2; ++i) {
-        q->b2d[i] = (zt_float2 *)calloc(1, buffer_bytes(2, src->array_size[1][i]));
-        if (!q->b2d[i]) {
-            pixel_free(q, n1, i);
-            return ZT_ERR_OUT_OF_MEMORY;
-        }
-    }
-    dst->opt.seed = seed;
     dst->data = q;
     dst->cache = &q->cache;
     return ZT_OK;
@@ -154,165 +171,183 @@ static zt_status pixel_request_array(zt_sampler *s, int kind, int32_t n)
 {
     pixel_data *p = (pixel_data *)s->data;
     int32_t idx = s->n_arrays[kind - 1];
-    void *mem;
 
     /* spp * n <= 2^32: the array's points index one 32-bit sequence. */
     if (n > 0 && s->opt.samples_per_pixel * (int64_t)n > ZT_PIXEL_MAX_ARRAY_TOTAL)
         return ZT_ERR_TOO_LARGE;
     if (idx >= p->cap[kind - 1]) {
         int32_t cap = p->cap[kind - 1] ? p->cap[kind - 1] * 2 : 4;
-        void **list = kind == 1 ? (void **)p->b1d : (void **)p->b2d;
-        list = (void **)realloc(list, (size_t)cap * sizeof(void *));
+        pixel_array *list = (pixel_array *)realloc(p->arr[kind - 1], (size_t)cap * sizeof *list);
         if (!list)
             return ZT_ERR_OUT_OF_MEMORY;
-        if (kind == 1)
-            p->b1d = (float **)list;
-        else
-            p->b2d = (zt_float2 **)list;
+        p->arr[kind - 1] = list;
         p->cap[kind - 1] = cap;
     }
-    mem = calloc(1, buffer_bytes(kind, n));
-    if (!mem)
-        return ZT_ERR_OUT_OF_MEMORY;
-    if (kind == 1)
-        p->b1d[idx] = (float *)mem;
-    else
-        p->b2d[idx] = (zt_float2 *)mem;
-    return ZT_OK;
+    return array_init(s, p, &p->arr[kind - 1][idx], kind, idx, n);
 }
 
 static void pixel_start_pixel(zt_sampler *s)
 {
     pixel_data *p = (pixel_data *)s->data;
-    int d;
-    p->pixel_key = pixel_key_of(p->seed_key, s->px, s->py);
-    for (d = 0; d < ZT_CACHE_DIMS; ++d) {
-        p->cache.tag1[d] = p->cache.tag2[d] = 0;
-        p->cache.keyed1[d] = p->cache.keyed2[d] = 0;
-    }
+    int k, i;
+    memset(p->cache.tag1, 0, sizeof p->cache.tag1);
+    memset(p->cache.tag2, 0, sizeof p->cache.tag2);
+    memset(p->cache.keyed1, 0, sizeof p->cache.keyed1);
+    memset(p->cache.keyed2, 0, sizeof p->cache.keyed2);
+    for (k = 0; k < 2; ++k)
+        for (i = 0; i < s->n_arrays[k]; ++i)
+            p->arr[k][i].keyed = 0, p->arr[k][i].tag = 0;
 }
 
-/* A value outside the cache, or a block to compute: kept out of line so
- * that a hit is a compare and a load. */
+/* The keys of the group of eight dimensions that holds dim (< 32) of the
+ * current pixel. */
+static const zt_dims *group_keys(zt_sampler *s, int kind, int32_t dim)
+{
+    pixel_data *p = (pixel_data *)s->data;
+    unsigned g = (unsigned)dim / ZT_GROUP;
+    zt_dims *keys = kind == 1 ? &p->cache.keys1[g] : &p->cache.keys2[g];
+    unsigned char *keyed = kind == 1 ? &p->cache.keyed1[g] : &p->cache.keyed2[g];
+    if (!*keyed) {
+        zt_keys_dims(&p->cfg[kind - 1], s->px, s->py, g * ZT_GROUP, keys);
+        *keyed = 1;
+    }
+    return keys;
+}
+
+/* The pattern of dimension dim of the current pixel. */
+static zt_pattern pattern_of(zt_sampler *s, int kind, int32_t dim)
+{
+    pixel_data *p = (pixel_data *)s->data;
+    if (dim < ZT_CACHE_DIMS)
+        return zt_dims_pattern(group_keys(s, kind, dim), (unsigned)dim % ZT_GROUP);
+    return zt_query_pattern(&p->cfg[kind - 1], s->px, s->py, (uint32_t)dim);
+}
+
+/* The samples of the block that starts at sample base. */
+static uint32_t block_count(const zt_sampler *s, uint32_t base)
+{
+    uint64_t left = (uint64_t)s->opt.samples_per_pixel - base;
+    return left < ZT_BLOCK ? (uint32_t)left : ZT_BLOCK;
+}
+
+/* A value outside the cache, or a block or group to compute: kept out of
+ * line so that a hit is a compare and a load. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ZT_NOINLINE __attribute__((noinline))
 #else
 #define ZT_NOINLINE
 #endif
 
-static ZT_NOINLINE float get_1d_slow(zt_sampler *s, int32_t dim)
+static ZT_NOINLINE float pixel_get_1d(zt_sampler *s, int32_t dim)
 {
-    zt_cache *c = &((pixel_data *)s->data)->cache;
-    uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
+    zt_cache *c = s->cache;
+    uint32_t i = (uint32_t)s->index;
+    zt_pattern pat;
     if (dim >= ZT_CACHE_DIMS) {
-        zt_pattern pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+        pat = pattern_of(s, 1, dim);
         return zt_pattern_1d(&pat, i);
     }
-    if (!c->keyed1[dim]) {
-        c->pat1[dim] = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
-        c->keyed1[dim] = 1;
+    if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
+        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
+        float v[ZT_GROUP];
+        zt_fill_dims_1d(group_keys(s, 1, dim), i, v);
+        for (d = 0; d < ZT_GROUP; ++d) {
+            c->v1[g0 + d][0] = v[d];
+            c->tag1[g0 + d] = s->tag;
+        }
+        return v[dim - (int32_t)g0];
     }
-    if (!s->sequential) /* random access: just this value */
-        return zt_pattern_1d(&c->pat1[dim], i);
-    zt_fill_1d(&c->pat1[dim], base, block_count(s, base), c->v1[dim]);
+    pat = pattern_of(s, 1, dim);
+    i -= s->slot; /* the block's first sample */
+    zt_fill_1d(&pat, i, block_count(s, i), c->v1[dim]);
     c->tag1[dim] = s->tag;
     return c->v1[dim][s->slot];
 }
 
-static ZT_NOINLINE zt_float2 get_2d_slow(zt_sampler *s, int32_t dim)
+static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
 {
-    zt_cache *c = &((pixel_data *)s->data)->cache;
-    uint32_t i = (uint32_t)s->index, base = i & ~(uint32_t)(ZT_BLOCK - 1);
+    zt_cache *c = s->cache;
+    uint32_t i = (uint32_t)s->index;
+    zt_pattern pat;
     zt_float2 v;
     if (dim >= ZT_CACHE_DIMS) {
-        zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+        pat = pattern_of(s, 2, dim);
         return zt_pattern_2d(&pat, i);
     }
-    if (!c->keyed2[dim]) {
-        c->pat2[dim] = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
-        c->keyed2[dim] = 1;
+    if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
+        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
+        float xs[ZT_GROUP], ys[ZT_GROUP];
+        zt_fill_dims_2d(group_keys(s, 2, dim), i, xs, ys);
+        for (d = 0; d < ZT_GROUP; ++d) {
+            c->x2[g0 + d][0] = xs[d];
+            c->y2[g0 + d][0] = ys[d];
+            c->tag2[g0 + d] = s->tag;
+        }
+        v.x = xs[dim - (int32_t)g0];
+        v.y = ys[dim - (int32_t)g0];
+        return v;
     }
-    if (!s->sequential) /* random access: just this value */
-        return zt_pattern_2d(&c->pat2[dim], i);
-    zt_fill_2d_split(&c->pat2[dim], base, block_count(s, base), c->x2[dim], c->y2[dim]);
+    pat = pattern_of(s, 2, dim);
+    i -= s->slot; /* the block's first sample */
+    zt_fill_2d_split(&pat, i, block_count(s, i), c->x2[dim], c->y2[dim]);
     c->tag2[dim] = s->tag;
     v.x = c->x2[dim][s->slot];
     v.y = c->y2[dim][s->slot];
     return v;
 }
 
-/* A hit is served by sampler.c before it calls the mode. */
-static float pixel_get_1d(zt_sampler *s, int32_t dim)
-{
-    return get_1d_slow(s, dim);
-}
-
-static zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
-{
-    return get_2d_slow(s, dim);
-}
-
 /* Array `index` of size n = 2^log_n: element e of sample i is point
  * q = i * n + e of a 2^(log_spp + log_n)-point range, permuted within it,
- * so each sample's block of n is a net and so is the union. */
+ * so each sample's block of n is a net and so is the union.  In a pixel
+ * loop, arrays of up to ZT_ARRAY_BLOCK_MAX points are computed for the
+ * block of ZT_BLOCK samples at once (one batch pipeline over the block's
+ * points) and handed out from there. */
 static const void *pixel_get_array(zt_sampler *s, int kind, int32_t index)
 {
     pixel_data *p = (pixel_data *)s->data;
-    int32_t n = s->array_size[kind - 1][index];
-    unsigned log_n;
-    uint32_t base;
-    zt_pattern pat;
-
+    pixel_array *a = &p->arr[kind - 1][index];
+    uint32_t n = (uint32_t)a->n, first, count, offset;
     if (n == 0)
-        return kind == 1 ? (const void *)p->b1d[index] : (const void *)p->b2d[index];
-    log_n = zt_log2_pow2((uint64_t)n);
-    base = (uint32_t)((uint64_t)s->index << log_n);
-    /* bits <= 32 by the request limit spp * n <= 2^32 */
-    pat = pattern_of(s, kind == 1 ? DOMAIN_1D_ARRAY : DOMAIN_2D_ARRAY,
-                     (uint32_t)index, p->spp_bits + log_n);
-    if (kind == 1) {
-        zt_fill_1d(&pat, base, (uint32_t)n, p->b1d[index]);
-        return p->b1d[index];
+        return a->buf;
+    if (!a->keyed) {
+        a->pat = zt_query_pattern(&a->cfg, s->px, s->py, (uint32_t)index);
+        a->keyed = 1;
     }
-    zt_fill_2d(&pat, base, (uint32_t)n, p->b2d[index]);
-    return p->b2d[index];
+    if (s->sequential && a->block > 1) {
+        offset = s->slot * n;
+        if (a->tag == s->tag)
+            goto done;
+        first = (uint32_t)s->index - s->slot;
+        count = block_count(s, first);
+        a->tag = s->tag;
+    } else {
+        first = (uint32_t)s->index;
+        count = 1;
+        offset = 0;
+        a->tag = 0;
+    }
+    /* first * n + count * n <= spp * n <= 2^32 */
+    if (kind == 1)
+        zt_fill_1d(&a->pat, first * n, count * n, (float *)a->buf);
+    else
+        zt_fill_2d(&a->pat, first * n, count * n, (zt_float2 *)a->buf);
+done:
+    return kind == 1 ? (const void *)((float *)a->buf + offset)
+                     : (const void *)((zt_float2 *)a->buf + offset);
 }
 
 static zt_status pixel_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 {
-    zt_pattern pat = pattern_of(s, DOMAIN_1D, (uint32_t)dim, 32);
+    zt_pattern pat = pattern_of(s, 1, dim);
     zt_fill_1d(&pat, 0, (uint32_t)s->opt.samples_per_pixel, out);
     return ZT_OK;
 }
 
 static zt_status pixel_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out)
 {
-    zt_pattern pat = pattern_of(s, DOMAIN_2D, (uint32_t)dim, 32);
+    zt_pattern pat = pattern_of(s, 2, dim);
     zt_fill_2d(&pat, 0, (uint32_t)s->opt.samples_per_pixel, out);
     return ZT_OK;
-}
-
-/* ------------------------------------------------------ stateless calls */
-
-/* The value of sample `index` in 1D / 2D dimension `dim` of pixel (x, y):
- * the same pattern and point as the sequential gets (get_1d_slow,
- * get_2d_slow), computed from the handle's options only. */
-float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y,
-                        uint32_t index, int32_t dim)
-{
-    const pixel_data *p = (const pixel_data *)s->data;
-    zt_pattern pat = pattern_at(s, pixel_key_of(p->seed_key, x, y), DOMAIN_1D,
-                                (uint32_t)dim, 32);
-    return zt_pattern_1d(&pat, index);
-}
-
-zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y,
-                            uint32_t index, int32_t dim)
-{
-    const pixel_data *p = (const pixel_data *)s->data;
-    zt_pattern pat = pattern_at(s, pixel_key_of(p->seed_key, x, y), DOMAIN_2D,
-                                (uint32_t)dim, 32);
-    return zt_pattern_2d(&pat, index);
 }
 
 const zt_mode zt_mode_pixel = {
@@ -320,6 +355,36 @@ const zt_mode zt_mode_pixel = {
     pixel_start_pixel, pixel_get_1d, pixel_get_2d, pixel_get_array,
     pixel_pixel_1d, pixel_pixel_2d,
 };
+
+/* ------------------------------------------------------ stateless calls */
+
+float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
+                        int32_t dim)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    zt_pattern pat = zt_query_pattern(&p->cfg[0], x, y, (uint32_t)dim);
+    return zt_pattern_1d(&pat, index);
+}
+
+zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
+                            int32_t dim)
+{
+    const pixel_data *p = (const pixel_data *)s->data;
+    zt_pattern pat = zt_query_pattern(&p->cfg[1], x, y, (uint32_t)dim);
+    return zt_pattern_2d(&pat, index);
+}
+
+void zt_pixel_values_1d(const zt_sampler *s, size_t n, const int32_t *x, const int32_t *y,
+                        const int64_t *index, const int32_t *dim, float *out)
+{
+    zt_query_1d(&((const pixel_data *)s->data)->cfg[0], n, x, y, index, dim, out);
+}
+
+void zt_pixel_values_2d(const zt_sampler *s, size_t n, const int32_t *x, const int32_t *y,
+                        const int64_t *index, const int32_t *dim, zt_float2 *out)
+{
+    zt_query_2d(&((const pixel_data *)s->data)->cfg[1], n, x, y, index, dim, out);
+}
 
 /* ------------------------------------------------------- stateless Owen */
 
@@ -333,7 +398,7 @@ zt_status zt_sobol02_owen(uint32_t n, uint64_t seed, zt_float2 *out)
         return ZT_OK;
     if (!out)
         return ZT_ERR_INVALID_ARGUMENT;
-    pat.k.perm = 0;
+    memset(&pat, 0, sizeof pat);
     pat.k.x = (uint32_t)h;
     pat.k.y = (uint32_t)(h >> 32);
     pat.bits = 32;

@@ -2,64 +2,68 @@
  * cache that zt_get_1d / zt_get_2d read inline (a hit then costs no call
  * into the mode: in a perf profile of the pixel loop the indirect call and
  * its prologue were a large share of a get, and the instruction count of
- * a hit is what bounds a pixel loop). */
+ * a hit is what bounds a pixel loop), and with sample.c for the stateless
+ * calls. */
 #ifndef ZT_PIXEL_H
 #define ZT_PIXEL_H
 
 #include "internal.h"
 #include "kernel.h"
+#include "keys.h"
 
-/* In a pixel loop (samples reached by zt_start_pixel and
- * zt_start_next_sample), zt_get_1d / zt_get_2d compute the dimensions
- * below ZT_CACHE_DIMS in aligned blocks of ZT_BLOCK samples (AVX2
- * batches whose latency overlaps), and serve the block's other samples
- * from here: in a pixel-loop probe with an earlier kernel, blocks of 8,
- * 16, 32 cost 10.1, 8.8, 8.5 ns per get (bench/ get_2d_pixel_loop gives
- * the current figure).  A sample
- * reached by zt_set_sample_number (random access, a progressive
- * renderer's pass) computes only the values asked for.  The cache never
- * changes a value: it only holds what the kernel gave. */
-enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32 };
+/* The dimensions below ZT_CACHE_DIMS are served from the cache:
+ *  - in a pixel loop (samples reached by zt_start_pixel and
+ *    zt_start_next_sample) a get that misses computes its dimension for
+ *    the aligned block of ZT_BLOCK samples that holds the sample (AVX2
+ *    batches over samples), and the block's other samples hit;
+ *  - after zt_set_sample_number (random access, a progressive renderer's
+ *    pass) a get that misses computes the eight dimensions of its group
+ *    for this one sample (AVX2 lanes over dimensions), and the group's
+ *    other dimensions hit.
+ * Both land in the same arrays, told apart by the tag: a block tag is the
+ * block index + 1 (< 2^27), a sample's tag ZT_SAMPLE_TAG | index (and its
+ * values sit in slot 0).  The cache never changes a value: it only holds
+ * what the kernel gave.  Dimensions from ZT_CACHE_DIMS on are computed
+ * one value per get. */
+enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32, ZT_GROUP = 8 };
+#define ZT_SAMPLE_TAG 0x80000000u
 
 /* Flat arrays, so that a hit is a few loads off the handle's cache
- * pointer.  tag[d] is the block index + 1 held for dimension d (0: none);
- * keyed[d] says pat[d] is the current pixel's. */
+ * pointer.  tag[d] says which block or sample v[d] holds (0: none). */
 typedef struct zt_cache {
     uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
     float v1[ZT_CACHE_DIMS][ZT_BLOCK];
     float x2[ZT_CACHE_DIMS][ZT_BLOCK], y2[ZT_CACHE_DIMS][ZT_BLOCK];
-    zt_pattern pat1[ZT_CACHE_DIMS], pat2[ZT_CACHE_DIMS];
-    unsigned char keyed1[ZT_CACHE_DIMS], keyed2[ZT_CACHE_DIMS];
+    /* the current pixel's keys, by groups of eight dimensions */
+    zt_dims keys1[ZT_CACHE_DIMS / ZT_GROUP], keys2[ZT_CACHE_DIMS / ZT_GROUP];
+    unsigned char keyed1[ZT_CACHE_DIMS / ZT_GROUP], keyed2[ZT_CACHE_DIMS / ZT_GROUP];
 } zt_cache;
 
-typedef struct pixel_data {
-    uint64_t seed_key;  /* from the seed, once */
-    uint64_t pixel_key; /* from seed_key and the current pixel */
-    unsigned spp_bits;  /* log2(spp) */
-    int32_t cap[2];
-    float **b1d;        /* per 1D array: one sample's n values */
-    zt_float2 **b2d;
-    zt_cache cache;     /* s->cache points here */
-} pixel_data;
-
-/* The cache tag of sample index (0 <= index < 2^31), and its place in
- * the block; sampler.c keeps both in the handle (tag, slot). */
-static inline uint32_t zt_pixel_tag(int64_t index)
+/* The cache tag of sample index (0 <= index < 2^31) and its place in
+ * the cache: sampler.c keeps both in the handle (tag, slot). */
+static inline uint32_t zt_pixel_tag(int64_t index, int sequential)
 {
+    if (!sequential)
+        return ZT_SAMPLE_TAG | (uint32_t)index;
     return (uint32_t)((uint64_t)index / ZT_BLOCK) + 1u;
 }
 
-static inline uint32_t zt_pixel_slot(int64_t index)
+static inline uint32_t zt_pixel_slot(int64_t index, int sequential)
 {
-    return (uint32_t)index % ZT_BLOCK;
+    return sequential ? (uint32_t)index % ZT_BLOCK : 0u;
 }
 
 /* The stateless calls (sample.c): the value of sample index (< spp) in
  * 1D / 2D dimension dim (>= 0) of pixel (x, y) of PIXEL-mode sampler s,
- * equal bit for bit to what the sequential calls give.  s is only read. */
-float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y,
-                        uint32_t index, int32_t dim);
-zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y,
-                            uint32_t index, int32_t dim);
+ * equal bit for bit to what the sequential calls give, one query or n.
+ * s is only read; the arguments are checked. */
+float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
+                        int32_t dim);
+zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
+                            int32_t dim);
+void zt_pixel_values_1d(const zt_sampler *s, size_t n, const int32_t *x, const int32_t *y,
+                        const int64_t *index, const int32_t *dim, float *out);
+void zt_pixel_values_2d(const zt_sampler *s, size_t n, const int32_t *x, const int32_t *y,
+                        const int64_t *index, const int32_t *dim, zt_float2 *out);
 
 #endif

@@ -70,12 +70,10 @@ zt_status zt_sample_1d_many(const zt_sampler *s, size_t n, const int32_t *x,
                             const int32_t *y, const int64_t *index,
                             const int32_t *dim, float *out)
 {
-    size_t i;
     zt_status st = check_many(s, n, x, y, index, dim, out);
     if (st != ZT_OK)
         return st;
-    for (i = 0; i < n; ++i)
-        out[i] = zt_pixel_value_1d(s, x[i], y[i], (uint32_t)index[i], dim[i]);
+    zt_pixel_values_1d(s, n, x, y, index, dim, out);
     return ZT_OK;
 }
 
@@ -83,12 +81,10 @@ zt_status zt_sample_2d_many(const zt_sampler *s, size_t n, const int32_t *x,
                             const int32_t *y, const int64_t *index,
                             const int32_t *dim, zt_float2 *out)
 {
-    size_t i;
     zt_status st = check_many(s, n, x, y, index, dim, out);
     if (st != ZT_OK)
         return st;
-    for (i = 0; i < n; ++i)
-        out[i] = zt_pixel_value_2d(s, x[i], y[i], (uint32_t)index[i], dim[i]);
+    zt_pixel_values_2d(s, n, x, y, index, dim, out);
     return ZT_OK;
 }
 

@@ -24,13 +24,14 @@ static zt_status done(zt_sampler *s, zt_status st)
     return st;
 }
 
-/* Move to sample index (>= 0) of a started pixel. */
+/* Move to sample index (>= 0) of a started pixel (s->sequential says how
+ * it was reached). */
 static void set_index(zt_sampler *s, int64_t index)
 {
     s->index = index;
     s->ready = index < s->opt.samples_per_pixel;
-    s->tag = s->ready ? zt_pixel_tag(index) : 0u;
-    s->slot = s->ready ? zt_pixel_slot(index) : 0u;
+    s->tag = s->ready ? zt_pixel_tag(index, s->sequential) : 0u;
+    s->slot = s->ready ? zt_pixel_slot(index, s->sequential) : 0u;
 }
 
 static void free_generic(zt_sampler *s)

@@ -109,7 +109,8 @@ static void test_field_validation(void)
     WITH(o.mode = -1, ZT_ERR_INVALID_ARGUMENT);
     WITH(o.scramble = 3, ZT_ERR_INVALID_ARGUMENT);
     WITH(o.scramble = -2, ZT_ERR_INVALID_ARGUMENT);
-    WITH(o.flags = 8u, ZT_ERR_INVALID_ARGUMENT);
+    WITH(o.flags = 16u, ZT_ERR_INVALID_ARGUMENT); /* the first unknown bit */
+    WITH(o.flags = ZT_FLAG_BLUE_NOISE, ZT_OK);    /* known from 1.1 on */
     WITH(o.flags = 0x80000000u, ZT_ERR_INVALID_ARGUMENT);
     WITH(o.reserved = 1u, ZT_ERR_INVALID_ARGUMENT);
     WITH(o.samples_per_pixel = 0, ZT_ERR_INVALID_ARGUMENT);
@@ -127,6 +128,7 @@ static void test_field_validation(void)
     WITH((o.mode = ZT_MODE_PBRT3, o.scramble = ZT_SCRAMBLE_OWEN), ZT_ERR_UNSUPPORTED);
     WITH((o.mode = ZT_MODE_PBRT3, o.scramble = ZT_SCRAMBLE_NONE), ZT_ERR_UNSUPPORTED);
     WITH((o.mode = ZT_MODE_PBRT3, o.seed = 1), ZT_ERR_UNSUPPORTED);
+    WITH((o.mode = ZT_MODE_PBRT3, o.flags = ZT_FLAG_BLUE_NOISE), ZT_ERR_UNSUPPORTED);
     WITH((o.mode = ZT_MODE_PBRT3, o.sampled_dimensions = -1), ZT_ERR_INVALID_ARGUMENT);
     WITH((o.mode = ZT_MODE_PBRT3, o.sampled_dimensions = 0), ZT_OK);
     WITH((o.mode = ZT_MODE_PBRT3, o.samples_per_pixel = ((int64_t)1 << 31) + 1), ZT_ERR_TOO_LARGE);

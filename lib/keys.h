@@ -1,0 +1,150 @@
+/* keys.h - how PIXEL mode turns (seed, pixel, dimension) into the keys of
+ * a pattern, and (under ZT_FLAG_BLUE_NOISE) pixels into places in a tile.
+ *
+ * Everything is 32-bit hashing (zt_hash32), so that the stateless batch
+ * (kernel.c, zt_query_*) derives eight queries' keys at once in AVX2; the
+ * sequential paths compute the same keys once per pixel and dimension.
+ *
+ *   words   w[0..7] = the seed's 64-bit hash, twice, split: two per domain
+ *   u       = H(X ^ H(dim ^ w[2 domain]))       X: the pixel's x (or tile's)
+ *   v       = H(Y ^ H(dim ^ w[2 domain + 1]))   Y: the pixel's y (or tile's)
+ *   perm    = H(u ^ v)        low = H(perm ^ C_LOW)
+ *   x       = H(u + v)        y   = H(x ^ C_Y)
+ *
+ * u and v are bijections of X and Y for a given dimension, and the shuffle
+ * keys and the scramble keys combine them differently, so two pixels share
+ * a dimension's pattern only if both 32-bit combinations collide. */
+#ifndef ZT_KEYS_H
+#define ZT_KEYS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "kernel.h"
+#include "owen.h"
+
+/* Hash domains: what a key is for. */
+enum { ZT_DOMAIN_1D = 0, ZT_DOMAIN_2D = 1, ZT_DOMAIN_1D_ARRAY = 2, ZT_DOMAIN_2D_ARRAY = 3 };
+
+#define ZT_KEY_C_LOW 0x9e3779b9u
+#define ZT_KEY_C_Y 0x85ebca6bu
+
+/* The eight seed words. */
+static inline void zt_seed_words(uint64_t seed, uint32_t w[8])
+{
+    uint64_t a = zt_mix64(seed ^ 0x5a7e3d2c1b0a9f8eULL);
+    uint64_t b = zt_mix64(a ^ 0xd1b54a32d192ed03ULL);
+    uint64_t c = zt_mix64(b ^ 0x8cb92ba72f3d8dd7ULL);
+    uint64_t d = zt_mix64(c ^ 0xabc98388fb8fac03ULL);
+    w[0] = (uint32_t)a, w[1] = (uint32_t)(a >> 32);
+    w[2] = (uint32_t)b, w[3] = (uint32_t)(b >> 32);
+    w[4] = (uint32_t)c, w[5] = (uint32_t)(c >> 32);
+    w[6] = (uint32_t)d, w[7] = (uint32_t)(d >> 32);
+}
+
+/* The keys of dimension dim of the pixel (or tile) (X, Y); dw are the
+ * domain's two seed words. */
+static inline zt_keys zt_keys_of(const uint32_t *dw, uint32_t X, uint32_t Y, uint32_t dim)
+{
+    uint32_t u = zt_hash32(X ^ zt_hash32(dim ^ dw[0]));
+    uint32_t v = zt_hash32(Y ^ zt_hash32(dim ^ dw[1]));
+    zt_keys k;
+    k.perm = zt_hash32(u ^ v);
+    k.low = zt_hash32(k.perm ^ ZT_KEY_C_LOW);
+    k.x = zt_hash32(u + v);
+    k.y = zt_hash32(k.x ^ ZT_KEY_C_Y);
+    return k;
+}
+
+/* ---------------------------------------------------------- blue noise */
+
+/* The bits of x at the even positions: 0..15 -> 0, 2, .., 30. */
+static inline uint32_t zt_spread_bits(uint32_t x)
+{
+    x &= 0xffffu;
+    x = (x | (x << 8)) & 0x00ff00ffu;
+    x = (x | (x << 4)) & 0x0f0f0f0fu;
+    x = (x | (x << 2)) & 0x33333333u;
+    x = (x | (x << 1)) & 0x55555555u;
+    return x;
+}
+
+/* Where pixel (x, y) sits in its tile of side 2^t (t <= 8), along the
+ * Morton curve: x's bits at the even positions, y's at the odd ones. */
+static inline uint32_t zt_tile_morton(int32_t x, int32_t y, unsigned t)
+{
+    uint32_t mask = (1u << t) - 1u;
+    return zt_spread_bits((uint32_t)x & mask) | (zt_spread_bits((uint32_t)y & mask) << 1);
+}
+
+/* The tile side (log2) for a pattern whose pixel part has pixel_bits bits
+ * (log2 of spp, or of spp * n for an array): as large as 32-bit indices
+ * allow, at most 2^ZT_BLUE_MAX_SHIFT pixels. */
+#define ZT_BLUE_MAX_SHIFT 6u
+static inline unsigned zt_blue_shift(unsigned pixel_bits)
+{
+    unsigned room = (32u - pixel_bits) / 2u;
+    return room < ZT_BLUE_MAX_SHIFT ? room : ZT_BLUE_MAX_SHIFT;
+}
+
+/* ------------------------------------------------------------- queries */
+
+/* How a sampler maps (pixel, dimension) of one domain to patterns. */
+typedef struct zt_query_config {
+    uint32_t words[2];     /* the domain's two seed words */
+    int blue;              /* ZT_FLAG_BLUE_NOISE */
+    unsigned blue_shift;   /* blue noise: log2 of the tile side */
+    unsigned pixel_bits;   /* blue noise: log2 of the points per pixel */
+    unsigned bits;         /* the permutation's range: 32, or (blue noise)
+                              2 blue_shift + pixel_bits */
+    int shuffle, scramble;
+} zt_query_config;
+
+/* The pattern of dimension dim of pixel (x, y): with blue noise the keys
+ * are the tile's and the pixel's Morton place in it is the base. */
+static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, int32_t y,
+                                          uint32_t dim)
+{
+    zt_pattern p;
+    uint32_t X = (uint32_t)x, Y = (uint32_t)y;
+    p.base = 0;
+    if (c->blue) {
+        X >>= c->blue_shift;
+        Y >>= c->blue_shift;
+        if (c->blue_shift)
+            p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
+    }
+    p.k = zt_keys_of(c->words, X, Y, dim);
+    p.bits = c->bits;
+    p.shuffle = c->shuffle;
+    p.scramble = c->scramble;
+    return p;
+}
+
+/* The keys of dimensions dim0 .. dim0 + 7 of pixel (x, y) (kernel.c),
+ * with the base, bits and flags of c. */
+void zt_keys_dims(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0, zt_dims *out);
+void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
+                         zt_dims *out);
+int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
+                      zt_dims *out);
+
+/* The stateless batch (kernel.c): out[e] = point q[e] of the pattern of
+ * dimension dim[e] of pixel (x[e], y[e]), e < n; the arguments are the
+ * public call's, already checked (0 <= q[e] < 2^32, dim[e] >= 0). */
+void zt_query_1d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                 const int64_t *q, const int32_t *dim, float *out);
+void zt_query_2d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                 const int64_t *q, const int32_t *dim, zt_float2 *out);
+/* Their two implementations, for the tests (_simd: 0 without AVX2). */
+void zt_query_1d_scalar(const zt_query_config *c, size_t n, const int32_t *x,
+                        const int32_t *y, const int64_t *q, const int32_t *dim, float *out);
+void zt_query_2d_scalar(const zt_query_config *c, size_t n, const int32_t *x,
+                        const int32_t *y, const int64_t *q, const int32_t *dim,
+                        zt_float2 *out);
+int zt_query_1d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, float *out);
+int zt_query_2d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
+                     const int64_t *q, const int32_t *dim, zt_float2 *out);
+
+#endif
