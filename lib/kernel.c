@@ -93,8 +93,6 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 
-#include "low3.h"
-
 #define ZT_TARGET_AVX2 __attribute__((target("avx2")))
 #define V __m256i
 
@@ -216,7 +214,7 @@ static inline ZT_TARGET_AVX2 __m256 exact_x8(V v)
 static inline ZT_TARGET_AVX2 V index_perm_x8(V g, V kp, V kl, unsigned bits)
 {
     V hi = _mm256_srli_epi32(g, 3), high = _mm256_setzero_si256();
-    V f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hash32x8(hi), kl)), set1(0x7fu));
+    V f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, kl)), set1(0x7fu));
     if (bits > 3u) {
         __m128i up = _mm_cvtsi32_si128((int)(35u - bits)); /* 32 - (bits - 3) */
         high = _mm256_srl_epi32(rev32x8(nest_rev_x8(rev32x8(_mm256_sll_epi32(hi, up)), kp)), up);
@@ -266,7 +264,7 @@ static inline ZT_TARGET_AVX2 batch_index index_x8(const zt_pattern *p, uint32_t 
     V low, low_y;
     if (p->shuffle) {
         high = p->bits > 3u ? zt_index_high(hi, p->k.perm, p->bits - 3u) : 0u;
-        f = zt_low3_flips(zt_hash32(hi), p->k.low);
+        f = zt_low3_flips(hi, p->k.low);
     }
     low = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_table[f]));
     low_y = _mm256_cvtepu8_epi32(
@@ -322,8 +320,7 @@ static inline ZT_TARGET_AVX2 V dims_index_x8(const zt_dims *p, uint32_t q)
     V f, high = _mm256_setzero_si256();
     if (!p->shuffle)
         return set1(g);
-    f = _mm256_and_si256(hash32x8(_mm256_xor_si256(set1(zt_hash32(hi)), loadu(p->low))),
-                         set1(0x7fu));
+    f = _mm256_and_si256(hash32x8(_mm256_xor_si256(set1(hi), loadu(p->low))), set1(0x7fu));
     if (p->bits > 3u) {
         unsigned nb = p->bits - 3u;
         high = _mm256_srl_epi32(
@@ -385,25 +382,24 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
     v = hash32x8(_mm256_xor_si256(Y, hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
     kp = hash32x8(_mm256_xor_si256(u, v));
     r.kx = hash32x8(_mm256_add_epi32(u, v));
-    r.ky = want_y ? hash32x8(_mm256_xor_si256(r.kx, set1(ZT_KEY_C_Y))) : r.kx;
-    r.j = c->shuffle ? index_perm_x8(g, kp, hash32x8(_mm256_xor_si256(kp, set1(ZT_KEY_C_LOW))),
-                                     c->bits)
+    r.ky = want_y ? hash32x8(_mm256_sub_epi32(u, v)) : r.kx;
+    r.j = c->shuffle ? index_perm_x8(g, kp, _mm256_xor_si256(kp, set1(ZT_KEY_C_LOW)), c->bits)
                      : g;
     return r;
 }
 
-/* zt_keys_of for eight dimensions of one pixel or tile. */
+/* zt_keys_from for eight dimensions of one pixel or tile. */
 static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, uint32_t Y,
                                           uint32_t dim0, zt_dims *out)
 {
     V vd = _mm256_add_epi32(set1(dim0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
     V u = hash32x8(_mm256_xor_si256(set1(X), hash32x8(_mm256_xor_si256(vd, set1(c->words[0])))));
     V v = hash32x8(_mm256_xor_si256(set1(Y), hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
-    V kp = hash32x8(_mm256_xor_si256(u, v)), kx = hash32x8(_mm256_add_epi32(u, v));
+    V kp = hash32x8(_mm256_xor_si256(u, v));
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
-    _mm256_storeu_si256((V *)(void *)out->low, hash32x8(_mm256_xor_si256(kp, set1(ZT_KEY_C_LOW))));
-    _mm256_storeu_si256((V *)(void *)out->x, kx);
-    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_xor_si256(kx, set1(ZT_KEY_C_Y))));
+    _mm256_storeu_si256((V *)(void *)out->low, _mm256_xor_si256(kp, set1(ZT_KEY_C_LOW)));
+    _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(u, v)));
+    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(u, v)));
 }
 
 static ZT_TARGET_AVX2 size_t query_1d_avx2(const zt_query_config *c, size_t n,

@@ -6,14 +6,18 @@
  * sequential paths compute the same keys once per pixel and dimension.
  *
  *   words   w[0..7] = the seed's 64-bit hash, twice, split: two per domain
- *   u       = H(X ^ H(dim ^ w[2 domain]))       X: the pixel's x (or tile's)
- *   v       = H(Y ^ H(dim ^ w[2 domain + 1]))   Y: the pixel's y (or tile's)
- *   perm    = H(u ^ v)        low = H(perm ^ C_LOW)
- *   x       = H(u + v)        y   = H(x ^ C_Y)
+ *   a, b    = H(dim ^ w[2 domain]), H(dim ^ w[2 domain + 1])
+ *             (a table for the first ZT_DIM_WORDS dimensions)
+ *   u       = H(X ^ a)        X: the pixel's x (blue noise: its tile's)
+ *   v       = H(Y ^ b)        Y: the pixel's y (blue noise: its tile's)
+ *   perm    = H(u ^ v)        low = perm ^ C_LOW
+ *   x       = H(u + v)        y   = H(u - v)
  *
  * u and v are bijections of X and Y for a given dimension, and the shuffle
- * keys and the scramble keys combine them differently, so two pixels share
- * a dimension's pattern only if both 32-bit combinations collide. */
+ * key and the two scramble keys combine them differently, so two pixels
+ * share a dimension's pattern only if three 32-bit combinations collide.
+ * (low only decides the low three levels' flips, through one more strong
+ * hash of (index, low): it need not be independent of perm.) */
 #ifndef ZT_KEYS_H
 #define ZT_KEYS_H
 
@@ -27,7 +31,6 @@
 enum { ZT_DOMAIN_1D = 0, ZT_DOMAIN_2D = 1, ZT_DOMAIN_1D_ARRAY = 2, ZT_DOMAIN_2D_ARRAY = 3 };
 
 #define ZT_KEY_C_LOW 0x9e3779b9u
-#define ZT_KEY_C_Y 0x85ebca6bu
 
 /* The eight seed words. */
 static inline void zt_seed_words(uint64_t seed, uint32_t w[8])
@@ -42,17 +45,16 @@ static inline void zt_seed_words(uint64_t seed, uint32_t w[8])
     w[6] = (uint32_t)d, w[7] = (uint32_t)(d >> 32);
 }
 
-/* The keys of dimension dim of the pixel (or tile) (X, Y); dw are the
- * domain's two seed words. */
-static inline zt_keys zt_keys_of(const uint32_t *dw, uint32_t X, uint32_t Y, uint32_t dim)
+/* The keys of a dimension whose words are (a, b), of pixel (or tile)
+ * (X, Y). */
+static inline zt_keys zt_keys_from(uint32_t a, uint32_t b, uint32_t X, uint32_t Y)
 {
-    uint32_t u = zt_hash32(X ^ zt_hash32(dim ^ dw[0]));
-    uint32_t v = zt_hash32(Y ^ zt_hash32(dim ^ dw[1]));
+    uint32_t u = zt_hash32(X ^ a), v = zt_hash32(Y ^ b);
     zt_keys k;
     k.perm = zt_hash32(u ^ v);
-    k.low = zt_hash32(k.perm ^ ZT_KEY_C_LOW);
+    k.low = k.perm ^ ZT_KEY_C_LOW;
     k.x = zt_hash32(u + v);
-    k.y = zt_hash32(k.x ^ ZT_KEY_C_Y);
+    k.y = zt_hash32(u - v);
     return k;
 }
 
@@ -92,6 +94,8 @@ static inline unsigned zt_blue_shift(unsigned pixel_bits)
 /* How a sampler maps (pixel, dimension) of one domain to patterns. */
 typedef struct zt_query_config {
     uint32_t words[2];     /* the domain's two seed words */
+    const uint32_t *table; /* a, b of the first ZT_DIM_WORDS dimensions
+                              (2 d, 2 d + 1); NULL: none */
     int blue;              /* ZT_FLAG_BLUE_NOISE */
     unsigned blue_shift;   /* blue noise: log2 of the tile side */
     unsigned pixel_bits;   /* blue noise: log2 of the points per pixel */
@@ -99,6 +103,18 @@ typedef struct zt_query_config {
                               2 blue_shift + pixel_bits */
     int shuffle, scramble;
 } zt_query_config;
+
+enum { ZT_DIM_WORDS = 64 };
+
+/* table[2 d], table[2 d + 1] = a, b of dimension d < ZT_DIM_WORDS. */
+static inline void zt_dim_words(const uint32_t *words, uint32_t *table)
+{
+    uint32_t d;
+    for (d = 0; d < ZT_DIM_WORDS; ++d) {
+        table[2 * d] = zt_hash32(d ^ words[0]);
+        table[2 * d + 1] = zt_hash32(d ^ words[1]);
+    }
+}
 
 /* The pattern of dimension dim of pixel (x, y): with blue noise the keys
  * are the tile's and the pixel's Morton place in it is the base. */
@@ -114,7 +130,10 @@ static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, i
         if (c->blue_shift)
             p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
-    p.k = zt_keys_of(c->words, X, Y, dim);
+    if (c->table && dim < ZT_DIM_WORDS)
+        p.k = zt_keys_from(c->table[2 * dim], c->table[2 * dim + 1], X, Y);
+    else
+        p.k = zt_keys_from(zt_hash32(dim ^ c->words[0]), zt_hash32(dim ^ c->words[1]), X, Y);
     p.bits = c->bits;
     p.shuffle = c->shuffle;
     p.scramble = c->scramble;

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "bits.h"
+#include "low3.h"
 
 /* A 64-bit finalizer (splitmix64's): a bijection whose every output bit
  * depends on every input bit.  Used to derive per-pixel and per-dimension
@@ -98,11 +99,10 @@ static inline uint32_t zt_low3_perm(uint32_t l, uint32_t f, unsigned L)
 }
 
 /* The flip decisions of the low three levels below prefix hi: 7 bits of a
- * strong hash of (hi, key).  zt_hash32(hi) is the same for every key, so
- * the batches that share hi (all dimensions of one sample) hash it once. */
-static inline uint32_t zt_low3_flips(uint32_t hashed_hi, uint32_t key)
+ * strong hash of hi ^ key. */
+static inline uint32_t zt_low3_flips(uint32_t hi, uint32_t key)
 {
-    return zt_hash32(hashed_hi ^ key) & 0x7fu;
+    return zt_hash32(hi ^ key) & 0x7fu;
 }
 
 /* The bits above the low three: the nested hash of hi (0 <= hi < 2^nb,
@@ -128,8 +128,10 @@ static inline uint32_t zt_index_perm(uint32_t i, uint32_t kp, uint32_t kl, unsig
     unsigned L = bits < 3u ? bits : 3u;
     uint32_t hi = i >> L; /* L <= 3 */
     uint32_t high = bits > L ? zt_index_high(hi, kp, bits - L) : 0u;
-    return (high << L) |
-           zt_low3_perm(i & ((1u << L) - 1u), zt_low3_flips(zt_hash32(hi), kl), L);
+    uint32_t f = zt_low3_flips(hi, kl);
+    if (L == 3u) /* the table is zt_low3_perm's (tests/test_kernel.c) */
+        return (high << 3) | zt_low3_table[f][i & 7u];
+    return (high << L) | zt_low3_perm(i & ((1u << L) - 1u), f, L);
 }
 
 /* Second Sobol' coordinate of index i, in the bit-reversed domain.  Its

@@ -52,6 +52,7 @@ typedef struct pixel_array {
 typedef struct pixel_data {
     zt_query_config cfg[2]; /* 1D, 2D dimensions */
     uint32_t words[8];      /* the seed's (keys.h) */
+    uint32_t table[4][2 * ZT_DIM_WORDS]; /* their dimension words, per domain */
     unsigned spp_bits;      /* log2(spp) */
     int32_t cap[2];
     pixel_array *arr[2];    /* 1D, 2D arrays, in request order */
@@ -60,12 +61,13 @@ typedef struct pixel_data {
 
 /* The configuration of a domain, for patterns whose pixel part has
  * pixel_bits bits. */
-static zt_query_config config_of(const zt_sampler *s, const uint32_t *words, int domain,
+static zt_query_config config_of(const zt_sampler *s, const pixel_data *p, int domain,
                                  unsigned pixel_bits, int array)
 {
     zt_query_config c;
-    c.words[0] = words[2 * domain];
-    c.words[1] = words[2 * domain + 1];
+    c.words[0] = p->words[2 * domain];
+    c.words[1] = p->words[2 * domain + 1];
+    c.table = p->table[domain];
     c.blue = (s->opt.flags & ZT_FLAG_BLUE_NOISE) != 0;
     c.pixel_bits = pixel_bits;
     c.blue_shift = c.blue ? zt_blue_shift(pixel_bits) : 0u;
@@ -79,9 +81,12 @@ static zt_query_config config_of(const zt_sampler *s, const uint32_t *words, int
 
 static void configure(const zt_sampler *s, pixel_data *p, uint64_t seed)
 {
+    int d;
     zt_seed_words(seed, p->words);
-    p->cfg[0] = config_of(s, p->words, ZT_DOMAIN_1D, p->spp_bits, 0);
-    p->cfg[1] = config_of(s, p->words, ZT_DOMAIN_2D, p->spp_bits, 0);
+    for (d = 0; d < 4; ++d)
+        zt_dim_words(p->words + 2 * d, p->table[d]);
+    p->cfg[0] = config_of(s, p, ZT_DOMAIN_1D, p->spp_bits, 0);
+    p->cfg[1] = config_of(s, p, ZT_DOMAIN_2D, p->spp_bits, 0);
 }
 
 /* ------------------------------------------------------------ the mode */
@@ -130,7 +135,7 @@ static zt_status array_init(const zt_sampler *s, const pixel_data *p, pixel_arra
     a->n = n;
     a->block = n > 0 && n <= ZT_ARRAY_BLOCK_MAX ? ZT_BLOCK : 1u;
     /* bits <= 32 by the request limit spp * n <= 2^32 */
-    a->cfg = config_of(s, p->words, kind == 1 ? ZT_DOMAIN_1D_ARRAY : ZT_DOMAIN_2D_ARRAY,
+    a->cfg = config_of(s, p, kind == 1 ? ZT_DOMAIN_1D_ARRAY : ZT_DOMAIN_2D_ARRAY,
                        p->spp_bits + log_n, 1);
     a->buf = calloc((size_t)a->block * (size_t)(n > 0 ? n : 1), elem);
     return a->buf ? ZT_OK : ZT_ERR_OUT_OF_MEMORY;

@@ -118,6 +118,8 @@ static void test_low3_tables(void)
 }
 
 /* Eight dimensions of one sample, and the keys of eight dimensions. */
+static uint32_t table[2 * ZT_DIM_WORDS];
+
 static void test_dims_and_keys(void)
 {
     int trial, bad = 0, badk = 0, have = 0;
@@ -129,6 +131,8 @@ static void test_dims_and_keys(void)
         uint32_t q, spp_bits = next32() % 20u;
         c.words[0] = next32();
         c.words[1] = next32();
+        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
+        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -155,7 +159,7 @@ static void test_dims_and_keys(void)
         zt_fill_dims_2d(&a, q, x2, y2);
         bad |= memcmp(x1, x2, sizeof x1) || memcmp(y1, y2, sizeof y1);
     }
-    CHECK(!badk, "the keys of eight dimensions equal zt_keys_of's");
+    CHECK(!badk, "the keys of eight dimensions equal zt_keys_from's");
     CHECK(!bad, "the eight-dimension fills equal the scalar definition");
     if (!have)
         fprintf(stderr, "note: no AVX2 here; only the scalar path was run\n");
@@ -176,6 +180,8 @@ static void test_queries(void)
         unsigned spp_bits = next32() % 32u;
         c.words[0] = next32();
         c.words[1] = next32();
+        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
+        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -185,7 +191,7 @@ static void test_queries(void)
         for (e = 0; e < n; ++e) {
             x[e] = (int32_t)next32();
             y[e] = (int32_t)next32();
-            dim[e] = (int32_t)(next32() >> 1);
+            dim[e] = (int32_t)(trial % 2 ? next32() % 80u : next32() >> 1);
             q[e] = spp_bits ? (int64_t)(next32() % (1u << spp_bits)) : 0;
         }
         zt_query_2d_scalar(&c, n, x, y, q, dim, a);
