@@ -4,39 +4,29 @@
  * What it proves: zt_van_der_corput, zt_van_der_corput_u32, zt_sobol02,
  * zt_sobol02_u32 and zt_sobol02_owen, called with n in 2^32 - 8 ..
  * 2^32 - 1, return ZT_OK and write exactly out[0 .. n-1]: nothing below
- * out, nothing at or past out[n], every element written once, in order,
- * every float in [0, 1), and the values at the start, at the end and at
- * spots in between equal the closed forms (written here from the
- * definitions in zt_sobol02(3), not from lib/).  Before commit 2ae8071 the
- * unrolled loops tested `i + 4 <= n` (graycode.c) and `e + 8 <= n`
- * (kernel.c), which wrap for n >= 2^32 - 4 (2^32 - 8): they wrote 16-64
- * bytes past out[n-1] and started again from out[0], forever.  Against
- * that library this test fails on every float call (a write at out[n]).
+ * out, nothing at or past out[n], every element written, in order, every
+ * float in [0, 1), and the values at every element of the first and the
+ * last 2 MiB and at spots in between equal the closed forms (written here
+ * from the definitions in zt_sobol02(3), not from lib/).  Before commit
+ * 2ae8071 the unrolled loops tested `i + 4 <= n` (graycode.c) and
+ * `e + 8 <= n` (kernel.c), which wrap for n >= 2^32 - 4 (2^32 - 8): they
+ * wrote 16-64 bytes past out[n-1] and started again from out[0], forever.
+ * Against that library this test fails on every float call (a write at
+ * out[n]); the _u32 forms, plain `i < n` loops, pass there too.
  *
- * How: the buffer is a PROT_NONE reservation that ends exactly where a
- * guard region begins, and the guard is never made writable, so a write
- * at out[n] or beyond faults and is reported as a write past the end.
- * Inside the buffer two 2 MiB windows are writable at a time.  When the
- * writer reaches the next window, the SIGSEGV handler checks the older
- * window (see retire()) and moves its pages to the new place with
- * mremap(MREMAP_DONTUNMAP) (no page faults, no zeroing: about 5 us a
- * window), maps PROT_NONE again behind the writer, and fills the new
- * window with all-ones words (a sentinel: no float in [0, 1) has those
- * bits; a u32 word that is all ones must equal its closed form).  A fault
- * in a window already left behind is a write out of order (a wrap back
- * to out[0] is one), a fault beyond the next window a skipped region.
- * A fault on an error ends the call with siglongjmp and is reported.
- * Each call also runs under alarm(): a call that never returns is killed
- * and reported.  Kernels without MREMAP_DONTUNMAP (before Linux 5.7) get
- * mprotect'ed windows instead (slower: fresh pages each time).
+ * How: the buffer is bigbuf.h's, a reservation ending at a guard, with
+ * two 2 MiB windows moved along behind the writer by a SIGSEGV handler;
+ * retire() below checks each window before it moves on.  Each call also
+ * runs under alarm(): a call that never returns is killed and reported.
  *
- * Time: the library's own work is ~0.5-2 ns per point, 2-8 s per call of
- * 2^32 points; the calls run in two processes.  The normal build runs
- * every case (about 25 s on 2 cores); builds with AddressSanitizer (whose
- * instrumented library is 2-5x slower) run one call of each float
- * function and vdc_u32 at n = 2^32 - 1 (about 20 s).  ZT_LARGE_N=full or
- * ZT_LARGE_N=quick chooses explicitly.  Not run under valgrind (hours).
- * Linux, 64-bit only (a 32-bit process cannot hold such a buffer).
+ * Time: a call costs 2^32 points of the library's own work whatever the
+ * windows do, 0.6-2 ns a point: 3-8 s of CPU; the windows add ~25%.  The
+ * calls run in two worker processes.  The normal build runs 11 calls
+ * (about 50 s of CPU); builds with AddressSanitizer, whose instrumented
+ * library is 2-4x slower, run one call of each function with an unrolled
+ * loop (about 35 s of CPU).  ZT_LARGE_N=full, usual or quick chooses the
+ * set, ZT_LARGE_N_WORKERS the number of workers.  Not run under valgrind
+ * (hours).  Linux, 64-bit only (a 32-bit process cannot hold the buffer).
  */
 #if defined(__linux__)
 #define _GNU_SOURCE /* mremap, MREMAP_*, MAP_NORESERVE */
@@ -52,29 +42,12 @@
 
 #if defined(__linux__) && UINTPTR_MAX > 0xffffffffu
 
-#include <errno.h>
-#include <setjmp.h>
-#include <signal.h>
-#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
-#ifndef MREMAP_DONTUNMAP
-#define MREMAP_DONTUNMAP 4
-#endif
-
-#if defined(__SANITIZE_ADDRESS__)
-#define ZT_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ZT_ASAN 1
-#endif
-#endif
+#include "bigbuf.h"
 
 #ifdef ZT_ASAN
 /* ASan must leave SIGSEGV to the window handler (the environment's
@@ -86,12 +59,8 @@ const char *__asan_default_options(void)
 }
 #endif
 
-#ifndef WIN
-#define WIN ((size_t)2 << 20)   /* window size: one transparent huge page */
-#endif
-#define GUARD ((size_t)2 << 20) /* never writable, right after out[n-1] */
-#define SENTINEL 0xffffffffu
-#define CALL_SECONDS 300        /* alarm per call (ASan: up to ~20 s) */
+#define WIN ((size_t)2 << 20) /* window size: one transparent huge page */
+#define CALL_SECONDS 300      /* alarm per call (ASan: up to ~30 s) */
 
 /* ------------------------------------------------------ closed forms */
 
@@ -234,230 +203,83 @@ static zt_status call(enum kind k, uint32_t n, void *out)
     }
 }
 
-/* ------------------------------------------------------------ arena */
+/* ------------------------------------------------------ the checks */
 
-enum fault { FAULT_NONE, FAULT_PAST_END, FAULT_BEHIND, FAULT_SKIPPED };
-
-/* One reservation: [origin, hi) holds the buffer, which ends at hi, and
- * [hi, hi + GUARD) is the guard.  Windows are the aligned WIN-sized
- * pieces of [origin, hi); out = hi - n * elem lies in window 0. */
-typedef struct arena {
+/* What one call found, besides the faults of bigbuf.h. */
+typedef struct findings {
     const job *job;
-    size_t elem;
-    unsigned char *res, *origin, *out, *hi;
-    size_t res_len;
-    unsigned char *park; /* where the two windows' pages start out */
-    unsigned char *park_map;
-    size_t park_len;
-    long at[2];          /* window index of each physical window, or -1 */
-    long cur;            /* the newest window */
-    long windows;        /* windows placed */
-    int use_mprotect;    /* no MREMAP_DONTUNMAP: mprotect'ed windows */
-    enum fault fault;
-    long long fault_off; /* byte offset of the fault from out[n] */
-    /* value errors found by retire() */
     long long n_bad;
-    uint32_t first_bad;  /* element index */
+    uint32_t first_bad; /* element index */
     uint32_t bad_got[2], bad_want[2];
     const char *bad_what;
-    long long spots;     /* closed-form comparisons made */
-    sigjmp_buf jmp;
-} arena;
+    long long spots; /* closed-form comparisons made */
+} findings;
 
-static arena A; /* one per process; workers are processes */
-static int no_dontunmap;
-
-static int map_none(void *p, size_t len)
+static void bad(findings *f, const char *what, uint32_t i, const uint32_t *got,
+                const uint32_t *want)
 {
-    return mmap(p, len, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_FIXED,
-                -1, 0) != MAP_FAILED;
-}
-
-static void bad(arena *a, const char *what, uint32_t i, const uint32_t *got, const uint32_t *want)
-{
-    if (a->n_bad++ == 0) {
-        unsigned w, nw = words_per(a->job->kind);
-        a->first_bad = i;
-        a->bad_what = what;
+    if (f->n_bad++ == 0) {
+        unsigned w, nw = words_per(f->job->kind);
+        f->first_bad = i;
+        f->bad_what = what;
         for (w = 0; w < nw; ++w) {
-            a->bad_got[w] = got[w];
-            a->bad_want[w] = want ? want[w] : 0u;
+            f->bad_got[w] = got[w];
+            f->bad_want[w] = want ? want[w] : 0u;
         }
     }
 }
 
-static void spot(arena *a, uint32_t i)
+static void spot(bigbuf *b, findings *f, uint32_t i)
 {
     uint32_t want[2], got[2];
-    unsigned nw = words_per(a->job->kind);
-    memcpy(got, a->out + (size_t)i * a->elem, nw * 4u);
-    expected(a->job->kind, i, want);
-    ++a->spots;
+    unsigned nw = words_per(f->job->kind);
+    memcpy(got, b->out + (size_t)i * (nw * 4u), nw * 4u);
+    expected(f->job->kind, i, want);
+    ++f->spots;
     if (memcmp(got, want, nw * 4u) != 0)
-        bad(a, "value differs from the closed form", i, got, want);
+        bad(f, "value differs from the closed form", i, got, want);
 }
 
-/* The scans of retire(), over n words: 16-byte loads where SSE2 exists
- * (they run over every window: 16-32 GiB per call), and not instrumented
- * by the sanitizers (a check per load made them 3x slower; the windows
- * are plain mappings, and these loops index them from 0 to n). */
-#if defined(ZT_ASAN) && (defined(__GNUC__) || defined(__clang__))
-#define ZT_NO_ASAN __attribute__((no_sanitize("address", "undefined")))
-#else
-#define ZT_NO_ASAN
-#endif
-
-/* 1 if some word is not the bits of a float in [0, 1): w < 0x3f800000
- * exactly when neither w nor w + 0x40800000 has bit 31 set. */
-ZT_NO_ASAN static int any_not_unit_float(const uint32_t *w, size_t n)
+/* Window k, [lo, end), before it moves on: every word was written
+ * (floats: in [0, 1), which the sentinel is not; u32: a word equal to the
+ * sentinel must be its closed form); the closed form holds at the first
+ * and last element and one between, and at every element of the first
+ * and the last window (the start and the end of the range). */
+static void retire(bigbuf *b, unsigned char *lo, unsigned char *end, long k)
 {
-    uint32_t acc = 0;
-    size_t i = 0;
-#if defined(__SSE2__)
-    __m128i v = _mm_setzero_si128(), c = _mm_set1_epi32(0x40800000);
-    for (; n - i >= 4; i += 4) {
-        __m128i x = _mm_loadu_si128((const __m128i *)(const void *)(w + i));
-        v = _mm_or_si128(v, _mm_or_si128(x, _mm_add_epi32(x, c)));
-    }
-    acc = (uint32_t)_mm_movemask_ps(_mm_castsi128_ps(v)) ? 0x80000000u : 0u;
-#endif
-    for (; i < n; ++i)
-        acc |= w[i] | (w[i] + 0x40800000u);
-    return (acc >> 31) != 0;
-}
-
-/* 1 if some word is the sentinel. */
-ZT_NO_ASAN static int any_sentinel(const uint32_t *w, size_t n)
-{
-    int any = 0;
-    size_t i = 0;
-#if defined(__SSE2__)
-    __m128i v = _mm_setzero_si128(), ones = _mm_set1_epi32(-1);
-    for (; n - i >= 4; i += 4)
-        v = _mm_or_si128(v, _mm_cmpeq_epi32(_mm_loadu_si128((const __m128i *)(const void *)(w + i)), ones));
-    any = _mm_movemask_epi8(v) != 0;
-#endif
-    for (; i < n; ++i)
-        any |= w[i] == SENTINEL;
-    return any;
-}
-
-/* Check window k before it leaves: below out the sentinel is intact (no
- * write before out[0]); every word was written (floats: in [0, 1), which
- * the sentinel is not; u32: a word that equals the sentinel must be its
- * closed form); and the closed form holds at the window's first and last
- * element and at one spot between.  `full` compares every element.
- * `refill` then writes the sentinel again for the window's next place;
- * chunk by chunk, so that the scan and the fill share the cache. */
-static void retire(arena *a, long k, int full, int refill)
-{
-    enum { CHUNK = 4096 }; /* bytes; a multiple of both element sizes */
-    unsigned char *lo = a->origin + (size_t)k * WIN, *end = lo + WIN, *c;
-    uint32_t *w;
-    uint32_t first, count, e;
-    unsigned per = words_per(a->job->kind);
-    if (lo < a->out) {
-        for (w = (uint32_t *)(void *)lo; (unsigned char *)w < a->out; ++w)
-            if (*w != SENTINEL) {
-                uint32_t z[2] = {*w, 0};
-                bad(a, "write before out[0]", 0, z, NULL);
-                break;
-            }
-    }
-    c = lo < a->out ? a->out : lo;
-    first = (uint32_t)((size_t)(c - a->out) / a->elem);
-    count = (uint32_t)((size_t)(end - c) / a->elem);
-    if (full) {
+    enum { CHUNK = 4096 }; /* bytes; scanned while in the cache */
+    findings *f = (findings *)b->user;
+    unsigned per = words_per(f->job->kind);
+    size_t elem = per * 4u;
+    uint32_t first = (uint32_t)((size_t)(lo - b->out) / elem);
+    uint32_t count = (uint32_t)((size_t)(end - lo) / elem), e;
+    unsigned char *c;
+    if (k == 0 || k == b->last) {
         for (e = 0; e < count; ++e)
-            spot(a, first + e);
+            spot(b, f, first + e);
     } else {
-        spot(a, first);
-        spot(a, first + (uint32_t)((unsigned long)k * 7919u % count));
-        spot(a, first + count - 1u);
+        spot(b, f, first);
+        spot(b, f, first + (uint32_t)((unsigned long)k * 7919u % count));
+        spot(b, f, first + count - 1u);
     }
-    for (; c < end; c += CHUNK) {
+    for (c = lo; c < end; c += CHUNK) {
         size_t len = (size_t)(end - c) < CHUNK ? (size_t)(end - c) : CHUNK, nw = len / 4u, i;
-        uint32_t at = (uint32_t)((size_t)(c - a->out) / a->elem);
-        w = (uint32_t *)(void *)c;
-        if (is_float(a->job->kind)) {
-            if (any_not_unit_float(w, nw))
+        uint32_t at = (uint32_t)((size_t)(c - b->out) / elem);
+        const uint32_t *w = (const uint32_t *)(void *)c;
+        if (is_float(f->job->kind)) {
+            if (bigbuf_any_not_unit_float(w, nw))
                 for (i = 0; i < nw; ++i)
                     if (w[i] >= 0x3f800000u)
-                        bad(a, w[i] == SENTINEL ? "element never written" : "float not in [0, 1)",
+                        bad(f,
+                            w[i] == BIGBUF_SENTINEL ? "element never written"
+                                                    : "float not in [0, 1)",
                             at + (uint32_t)(i / per), w + i / per * per, NULL);
-        } else if (any_sentinel(w, nw)) {
+        } else if (bigbuf_any_sentinel(w, nw)) {
             for (i = 0; i < nw; ++i)
-                if (w[i] == SENTINEL)
-                    spot(a, at + (uint32_t)(i / per));
+                if (w[i] == BIGBUF_SENTINEL)
+                    spot(b, f, at + (uint32_t)(i / per));
         }
-        if (refill)
-            memset(c, 0xff, len);
     }
-    if (refill && lo < a->out)
-        memset(lo, 0xff, (size_t)(a->out - lo));
-}
-
-/* Put physical window `slot` at window w (writable, sentinel-filled). */
-static int place(arena *a, int slot, long w)
-{
-    unsigned char *dst = a->origin + (size_t)w * WIN;
-    unsigned char *src =
-        a->at[slot] >= 0 ? a->origin + (size_t)a->at[slot] * WIN : a->park + (size_t)slot * WIN;
-    if (!a->use_mprotect) {
-        if (mremap(src, WIN, WIN, MREMAP_MAYMOVE | MREMAP_FIXED | MREMAP_DONTUNMAP, dst) !=
-            MAP_FAILED) {
-            /* src stays mapped, empty and writable: PROT_NONE again */
-            if (a->at[slot] >= 0 && !map_none(src, WIN))
-                return 0;
-            goto placed; /* its pages came sentinel-filled */
-        }
-        if (errno != EINVAL)
-            return 0;
-        a->use_mprotect = no_dontunmap = 1; /* before Linux 5.7 */
-    }
-    if (a->at[slot] >= 0 && !map_none(src, WIN))
-        return 0;
-    if (mprotect(dst, WIN, PROT_READ | PROT_WRITE) != 0)
-        return 0;
-    memset(dst, 0xff, WIN); /* fresh pages */
-placed:
-    a->at[slot] = w;
-    ++a->windows;
-    return 1;
-}
-
-static void on_segv(int sig, siginfo_t *si, void *uc)
-{
-    arena *a = &A;
-    unsigned char *p = (unsigned char *)si->si_addr;
-    long w;
-    int slot;
-    (void)uc;
-    if (!a->job || p < a->origin || p >= a->hi + GUARD) {
-        /* not the buffer: a real crash, reported as one */
-        signal(sig, SIG_DFL);
-        return;
-    }
-    if (p >= a->hi) {
-        a->fault = FAULT_PAST_END;
-        a->fault_off = (long long)(p - a->hi);
-        siglongjmp(a->jmp, 1);
-    }
-    w = (long)((size_t)(p - a->origin) / WIN);
-    if (w != a->cur + 1) {
-        a->fault = w <= a->cur ? FAULT_BEHIND : FAULT_SKIPPED;
-        a->fault_off = (long long)(p - a->hi);
-        siglongjmp(a->jmp, 1);
-    }
-    /* the free physical window, else the older one */
-    slot = a->at[0] < 0 ? 0 : a->at[1] < 0 ? 1 : a->at[0] < a->at[1] ? 0 : 1;
-    if (a->at[slot] >= 0)
-        retire(a, a->at[slot], a->at[slot] == 0, 1);
-    if (!place(a, slot, w)) {
-        signal(sig, SIG_DFL); /* cannot map: crash rather than spin */
-        return;
-    }
-    a->cur = w;
 }
 
 static double now(void)
@@ -467,93 +289,56 @@ static double now(void)
     return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
 }
 
-static int setup(arena *a, const job *j)
-{
-    size_t bytes, body;
-    unsigned char *q;
-    memset(a, 0, sizeof *a);
-    a->elem = words_per(j->kind) * 4u;
-    bytes = (size_t)j->n * a->elem;
-    body = (bytes + WIN - 1) / WIN * WIN;
-    a->res_len = body + GUARD + WIN; /* + WIN: room to align origin */
-    a->res = (unsigned char *)mmap(NULL, a->res_len, PROT_NONE,
-                                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-    if (a->res == MAP_FAILED)
-        return 0;
-    a->origin = (unsigned char *)(((uintptr_t)a->res + WIN - 1) & ~(uintptr_t)(WIN - 1));
-    a->hi = a->origin + body;
-    a->out = a->hi - bytes;
-    a->park_len = 3 * WIN; /* + WIN: room to align */
-    a->park_map = (unsigned char *)mmap(NULL, a->park_len, PROT_READ | PROT_WRITE,
-                                        MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (a->park_map == MAP_FAILED) {
-        munmap(a->res, a->res_len);
-        return 0;
-    }
-    q = (unsigned char *)(((uintptr_t)a->park_map + WIN - 1) & ~(uintptr_t)(WIN - 1));
-    madvise(q, 2 * WIN, MADV_HUGEPAGE); /* one page table entry per window */
-    memset(q, 0xff, 2 * WIN);
-    a->park = q;
-    a->at[0] = a->at[1] = -1;
-    a->cur = -1;
-    a->use_mprotect = no_dontunmap;
-    a->job = j;
-    return 1;
-}
-
-static void teardown(arena *a)
-{
-    a->job = NULL;
-    munmap(a->res, a->res_len);
-    munmap(a->park_map, a->park_len);
-}
-
 /* One call with the windows; every finding is a CHECK. */
 static void run_job(const job *j)
 {
-    arena *a = &A;
+    static bigbuf buf; /* the handler's; one per process */
+    bigbuf *b = &buf;
+    findings f;
     volatile zt_status st = -1;
     double t0 = now();
+    size_t elem = words_per(j->kind) * 4u;
     char name[64];
     snprintf(name, sizeof name, "%s(n = %#x)", kind_name[j->kind], (unsigned)j->n);
-    if (!setup(a, j)) {
-        CHECK(0, "%s: reserve %zu bytes of address space", name, (size_t)j->n * 8u);
+    memset(&f, 0, sizeof f);
+    f.job = j;
+    if (!bigbuf_open(b, (size_t)j->n * elem, WIN)) {
+        CHECK(0, "%s: reserve %zu bytes of address space", name, (size_t)j->n * elem);
         return;
     }
-    if (sigsetjmp(a->jmp, 1) == 0) {
+    b->retire = retire;
+    b->user = &f;
+    if (sigsetjmp(b->jmp, 1) == 0) {
         alarm(CALL_SECONDS);
-        st = call(j->kind, j->n, a->out);
+        st = call(j->kind, j->n, b->out);
     }
     alarm(0);
-    CHECK(a->fault != FAULT_PAST_END,
+    CHECK(b->fault != BIGBUF_PAST_END,
           "%s: no write past the end; a write reached the guard at &out[n] + %lld bytes", name,
-          a->fault_off);
-    CHECK(a->fault != FAULT_BEHIND,
-          "%s: writes in order; wrote again at %lld bytes before out[n] (a wrap?)", name,
-          -a->fault_off);
-    CHECK(a->fault != FAULT_SKIPPED, "%s: no region skipped; jumped to %lld bytes before out[n]",
-          name, -a->fault_off);
-    if (a->fault == FAULT_NONE) {
-        long k;
+          b->fault_off);
+    CHECK(b->fault != BIGBUF_BEHIND,
+          "%s: writes in order; wrote again at %lld bytes before &out[n] (a wrap?)", name,
+          -b->fault_off);
+    CHECK(b->fault != BIGBUF_SKIPPED, "%s: no region skipped; jumped to %lld bytes before &out[n]",
+          name, -b->fault_off);
+    CHECK(b->fault != BIGBUF_NO_MAP, "%s: a window could be mapped", name);
+    if (b->fault == BIGBUF_NONE) {
         CHECK_STATUS(st, ZT_OK);
-        CHECK(a->cur == (long)((size_t)(a->hi - a->origin) / WIN) - 1,
-              "%s: the writer reached the last window (%ld of %ld)", name, a->cur,
-              (long)((size_t)(a->hi - a->origin) / WIN) - 1);
-        /* the last two windows: the older one spot-checked, the last one
-         * (the end of the range) compared element by element */
-        for (k = a->cur - 1; k <= a->cur; ++k)
-            if (k >= 0)
-                retire(a, k, k == a->cur || k == 0, 0);
+        CHECK(b->cur == b->last, "%s: the writer reached the last window (%ld of %ld)", name,
+              b->cur, b->last);
+        bigbuf_finish(b);
     }
-    CHECK(a->n_bad == 0,
+    CHECK(!b->before_out, "%s: nothing written before out[0]", name);
+    CHECK(f.n_bad == 0,
           "%s: %lld bad elements; first at i = %u (%s): got %08x %08x, want %08x %08x", name,
-          a->n_bad, a->first_bad, a->bad_what ? a->bad_what : "", a->bad_got[0], a->bad_got[1],
-          a->bad_want[0], a->bad_want[1]);
+          f.n_bad, f.first_bad, f.bad_what ? f.bad_what : "", f.bad_got[0], f.bad_got[1],
+          f.bad_want[0], f.bad_want[1]);
     printf("%-38s %s: %ld windows, %lld closed-form checks, %.1f s%s\n", name,
-           a->fault == FAULT_NONE && a->n_bad == 0 && st == ZT_OK ? "ok" : "FAILED", a->windows,
-           a->spots, now() - t0, a->use_mprotect ? " (mprotect windows)" : "");
+           b->fault == BIGBUF_NONE && f.n_bad == 0 && !b->before_out && st == ZT_OK ? "ok"
+                                                                                   : "FAILED",
+           b->windows, f.spots, now() - t0, b->use_mprotect ? " (mprotect windows)" : "");
     fflush(stdout);
-    teardown(a);
+    bigbuf_close(b);
 }
 
 /* ------------------------------------------------------------- main */
@@ -606,6 +391,8 @@ static size_t job_list(job *jobs)
 #endif
     if (env && strcmp(env, "quick") == 0)
         set = 0;
+    else if (env && strcmp(env, "usual") == 0)
+        set = 1;
     else if (env && strcmp(env, "full") == 0)
         set = 2;
     if (set == 0) {
@@ -658,16 +445,9 @@ int main(void)
     int n_workers = worker_count(), owner[NJOBS_MAX], w;
     double load[WORKERS_MAX] = {0};
     pid_t pid[WORKERS_MAX];
-    struct sigaction sa;
 
     init_columns();
     test_closed_forms_small();
-
-    memset(&sa, 0, sizeof sa);
-    sa.sa_sigaction = on_segv;
-    sa.sa_flags = SA_SIGINFO;
-    sigemptyset(&sa.sa_mask);
-    CHECK(sigaction(SIGSEGV, &sa, NULL) == 0, "install the SIGSEGV handler");
 
     /* the longest call left to the least loaded worker */
     for (i = 0; i < n_jobs; ++i)
@@ -692,6 +472,7 @@ int main(void)
         pid[w] = fork();
         if (pid[w] == 0) {
             char label[32];
+            prctl(PR_SET_PDEATHSIG, SIGKILL); /* no orphans if the test is killed */
             for (i = 0; i < n_jobs; ++i)
                 if (owner[i] == w)
                     run_job(&jobs[i]);

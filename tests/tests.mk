@@ -6,7 +6,7 @@ TEST_SRC   := $(wildcard tests/test_*.c)
 TEST_BIN   := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
 TEST_DRV   := $(B)/tests/pbrt3_stream
 VECTORS    := $(sort $(wildcard tests/vectors/pbrt3/*.txt))
-TEST_HDR   := tests/check.h
+TEST_HDR   := tests/check.h tests/bigbuf.h
 
 # Extra libraries of one test: TEST_LIBS_<name>.
 TEST_LIBS_test_threads := -pthread
