@@ -28,6 +28,7 @@ static void f_spp_huge(zt_options *o) { o->samples_per_pixel = ((int64_t)1 << 31
 static void f_spp_inexact(zt_options *o) { o->samples_per_pixel = 3; o->flags |= ZT_FLAG_EXACT_SPP; }
 static void f_pbrt3_owen(zt_options *o) { o->mode = ZT_MODE_PBRT3; o->scramble = ZT_SCRAMBLE_OWEN; }
 static void f_pbrt3_seed(zt_options *o) { o->mode = ZT_MODE_PBRT3; o->seed = 5u; }
+static void f_pbrt3_blue(zt_options *o) { o->mode = ZT_MODE_PBRT3; o->flags |= ZT_FLAG_BLUE_NOISE; }
 
 /* In the documented order; `st` is the status of the rule alone. */
 typedef struct rule {
@@ -47,6 +48,7 @@ static const rule rules[] = {
     {"spp 3 with EXACT_SPP", f_spp_inexact, ZT_ERR_INVALID_ARGUMENT},
     {"PBRT3 with Owen", f_pbrt3_owen, ZT_ERR_UNSUPPORTED},
     {"PBRT3 with a seed", f_pbrt3_seed, ZT_ERR_UNSUPPORTED},
+    {"PBRT3 with BLUE_NOISE", f_pbrt3_blue, ZT_ERR_UNSUPPORTED},
 };
 #define N_RULES (sizeof rules / sizeof rules[0])
 
@@ -95,6 +97,7 @@ static int compatible(size_t i, size_t j)
     case 7: return o.samples_per_pixel == 3 && (o.flags & ZT_FLAG_EXACT_SPP);
     case 8: return o.mode == ZT_MODE_PBRT3 && o.scramble == ZT_SCRAMBLE_OWEN;
     case 9: return o.mode == ZT_MODE_PBRT3 && o.seed == 5u;
+    case 10: return o.mode == ZT_MODE_PBRT3 && (o.flags & ZT_FLAG_BLUE_NOISE);
     default: return 1;
     }
 }
@@ -114,7 +117,7 @@ static void test_field_pairs(void)
                   zt_status_string(rules[i].st));
             ++pairs;
         }
-    CHECK(pairs == 18, "%d pairs with different statuses tested, wanted 18", pairs);
+    CHECK(pairs == 25, "%d pairs with different statuses tested, wanted 25", pairs);
 }
 
 /* Before the fields: out NULL, then struct_size, then a newer caller's
