@@ -9,7 +9,10 @@
  * clone made after the threads ended).  Prototypes in PIXEL mode (Owen,
  * XOR) and PBRT3 mode, each both fresh (arrays requested, no pixel yet)
  * and in the middle of a pixel and a sample.  The threads start together
- * behind a barrier, so the clones overlap.  Built and run with
+ * behind a barrier, so the clones overlap.  And the 1.1 promise of
+ * zt_sample_1d(3): 8 threads call zt_sample_1d / _2d / _2d_many on one
+ * sampler while its own thread renders with it; every thread, the owner
+ * included, gets the single-threaded bits.  Built and run with
  * ThreadSanitizer by `make check-tsan`, where any data race is a
  * failure; in the other builds it checks the bits.
  */
@@ -200,6 +203,114 @@ static void test_config(const config *c)
     zt_sampler_destroy(proto);
 }
 
+/* ------------------------------------------------------------------ */
+/* zt_sample_* (1.1) only read the handle: threads query one sampler while
+ * its own thread goes on rendering with it (zt_sample_1d(3)). */
+
+enum { QUERIES = 64, ROUNDS = 4, OWNER_PIXELS = 6 };
+
+typedef struct query_task {
+    const zt_sampler *s;
+    pthread_barrier_t *start;
+    int t, ok;
+    int32_t x[QUERIES], y[QUERIES], dim[QUERIES];
+    int64_t index[QUERIES];
+    zt_float2 want2[QUERIES], got2[QUERIES], many2[QUERIES];
+    float want1[QUERIES], got1[QUERIES];
+} query_task;
+
+static void *run_queries(void *arg)
+{
+    query_task *q = (query_task *)arg;
+    int r, i;
+    pthread_barrier_wait(q->start);
+    q->ok = 1;
+    for (r = 0; r < ROUNDS; ++r) {
+        for (i = 0; i < QUERIES; ++i) {
+            q->ok &= zt_sample_2d(q->s, q->x[i], q->y[i], q->index[i], q->dim[i], &q->got2[i]) ==
+                     ZT_OK;
+            q->ok &= zt_sample_1d(q->s, q->x[i], q->y[i], q->index[i], q->dim[i], &q->got1[i]) ==
+                     ZT_OK;
+        }
+        q->ok &= zt_sample_2d_many(q->s, QUERIES, q->x, q->y, q->index, q->dim, q->many2) == ZT_OK;
+        q->ok &= memcmp(q->got2, q->want2, sizeof q->got2) == 0 &&
+                 memcmp(q->many2, q->want2, sizeof q->many2) == 0 &&
+                 memcmp(q->got1, q->want1, sizeof q->got1) == 0;
+    }
+    return NULL;
+}
+
+/* What the owner renders: every sample of a few pixels, 2 dims each. */
+static void owner_render(zt_sampler *s, float *out)
+{
+    size_t at = 0;
+    int p;
+    for (p = 0; p < OWNER_PIXELS; ++p) {
+        zt_start_pixel(s, p, -p);
+        do {
+            zt_float2 v = zt_get_2d(s);
+            out[at++] = zt_get_1d(s);
+            out[at++] = v.x;
+            out[at++] = v.y;
+        } while (zt_start_next_sample(s));
+    }
+}
+
+static void test_queries_while_used(uint32_t flags, const char *name)
+{
+    static query_task tasks[THREADS];
+    static float want[OWNER_PIXELS * SPP * 3], got[OWNER_PIXELS * SPP * 3];
+    pthread_t th[THREADS];
+    pthread_barrier_t start;
+    zt_options o;
+    zt_sampler *s = NULL;
+    int t, i, started = 0;
+    zt_options_init(&o);
+    o.samples_per_pixel = SPP;
+    o.seed = 99;
+    o.flags = flags;
+    CHECK_STATUS(zt_sampler_create(&o, &s), ZT_OK);
+    if (!s)
+        return;
+    owner_render(s, want);
+    for (t = 0; t < THREADS; ++t) {
+        query_task *q = &tasks[t];
+        q->s = s;
+        q->t = t;
+        q->ok = 0;
+        for (i = 0; i < QUERIES; ++i) {
+            q->x[i] = t * 5 - i;
+            q->y[i] = i * 3 - 40;
+            q->index[i] = (int64_t)((i * 7 + t) % SPP);
+            q->dim[i] = (i + t) % 37;
+            CHECK_STATUS(zt_sample_2d(s, q->x[i], q->y[i], q->index[i], q->dim[i], &q->want2[i]),
+                         ZT_OK);
+            CHECK_STATUS(zt_sample_1d(s, q->x[i], q->y[i], q->index[i], q->dim[i], &q->want1[i]),
+                         ZT_OK);
+        }
+    }
+    CHECK(pthread_barrier_init(&start, NULL, THREADS + 1) == 0, "barrier");
+    for (t = 0; t < THREADS; ++t) {
+        tasks[t].start = &start;
+        if (pthread_create(&th[t], NULL, run_queries, &tasks[t]) != 0)
+            break;
+        ++started;
+    }
+    if (started < THREADS) {
+        fprintf(stderr, "%s: cannot start the threads\n", name);
+        exit(1);
+    }
+    pthread_barrier_wait(&start);
+    owner_render(s, got); /* meanwhile, on the owner's thread */
+    for (t = 0; t < THREADS; ++t)
+        pthread_join(th[t], NULL);
+    pthread_barrier_destroy(&start);
+    CHECK(memcmp(got, want, sizeof got) == 0, "%s: the owner's values while others query", name);
+    for (t = 0; t < THREADS; ++t)
+        CHECK(tasks[t].ok, "%s: thread %d's queries give the single-threaded bits", name, t);
+    zt_sampler_destroy(s);
+}
+
 /* The reference itself is not trivial: clones of different seeds differ
  * (PIXEL), and the values are floats in [0, 1). */
 static void test_reference_is_not_trivial(void)
@@ -224,5 +335,7 @@ int main(void)
     test_reference_is_not_trivial();
     for (i = 0; i < sizeof configs / sizeof configs[0]; ++i)
         test_config(&configs[i]);
+    test_queries_while_used(0, "zt_sample_* on a sampler in use");
+    test_queries_while_used(ZT_FLAG_BLUE_NOISE, "zt_sample_* on a sampler in use, blue noise");
     return check_report("test_threads");
 }
