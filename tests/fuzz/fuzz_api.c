@@ -3,13 +3,15 @@
  * The bytes decode into options (of any size and content) and then a
  * sequence of calls with arbitrary arguments: requests, start_pixel,
  * next, set_sample_number, gets, arrays with right and wrong counts,
- * pixel_*, clone, destroy, calls on NULL, the stateless sequences.  After
- * every call the target checks what SPEC.md states:
+ * pixel_*, clone (in any state), destroy, calls on NULL, the stateless
+ * sequences (also at n near 2^32, into bigbuf.h's guarded reservation),
+ * the 1.1 calls zt_sample_1d/2d, their _many forms and zt_sample_number.
+ * After every call the target checks what SPEC.md states:
  *
- *   - the status is one the contract gives for that call in that state
- *     (a small model of the handle tracks started / index / counters /
- *     arrays); when several rules are broken at once any of their
- *     statuses is accepted, since SPEC.md does not order them;
+ *   - the status is the one the contract gives for that call in that
+ *     state (a small model of the handle tracks started / index /
+ *     counters / arrays); when several rules are broken at once, the
+ *     first in the order of zerotwo(3) and zt_sampler_create(3);
  *   - zt_sampler_last_error is that status (const calls leave it);
  *   - every float returned is in [0, 1) and normal (or 0); PIXEL mode
  *     floats are multiples of 2^-24 (its exact conversion);
@@ -20,7 +22,18 @@
  *     re-derived with a fresh sampler by random access;
  *   - PIXEL mode: arrays and pixel_* blocks are stratified / nets;
  *     pixel_* equals what the gets return;
- *   - a returned array stays unchanged until the sampler moves on.
+ *   - a returned array stays unchanged until the sampler moves on;
+ *   - clones of the twins are twins (PBRT3: whatever the seed's high
+ *     32 bits), start with ZT_OK and keep the sample index; PIXEL clones
+ *     equal a fresh sampler with their seed;
+ *   - zt_sample_* equal the sequential calls (the very next get, or a
+ *     fresh sampler), the _many forms the single ones; ZT_ERR_UNSUPPORTED
+ *     in PBRT3 mode; nothing written on failure;
+ *   - at n = 2^32 - 16 .. 2^32 - 1 the stateless calls write in order
+ *     from out[0], nothing before it, and their first elements are those
+ *     of a small call; ZT_FUZZ_FULL_N=k lets the first k such calls of
+ *     the process run to the end: ZT_OK, nothing at or past out[n], every
+ *     element written, every float in [0, 1).
  *
  * A violation prints what failed and aborts (a libFuzzer finding).  Work
  * per input is bounded (big but valid sizes are skipped, see BUDGET) so
@@ -32,12 +45,21 @@
  * without libFuzzer (make check, valgrind).  Seed corpus: corpus/,
  * written by make_corpus.py (which documents the byte encoding).
  */
+#if defined(__linux__)
+#define _GNU_SOURCE /* mremap, for bigbuf.h */
+#endif
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "zerotwo.h"
+
+#if defined(__linux__) && UINTPTR_MAX > 0xffffffffu
+#define ZT_FUZZ_BIGBUF 1
+#include "../bigbuf.h"
+#endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -148,6 +170,13 @@ static int64_t gi64(reader *r)
 #define MAX_HELD 8
 
 #define BIT(st) (1u << (unsigned)(st))
+/* The rules of a call are listed in the documented order (zerotwo(3),
+ * zt_sampler_create(3)): the first one broken decides the status. */
+#define FIRST(bad, st)                                                    \
+    do {                                                                  \
+        if (!(bad))                                                       \
+            (bad) = BIT(st);                                              \
+    } while (0)
 
 typedef struct held {
     const void *ptr;
@@ -179,6 +208,7 @@ typedef struct world {
     uint64_t work;
     held held[MAX_HELD];
     int n_held;
+    int huge_done; /* a huge stateless call made in this input */
 } world;
 
 static int float_eq(float a, float b)
@@ -344,7 +374,7 @@ static unsigned options_verdict(const zt_options *full, uint32_t size,
         return BIT(ZT_ERR_INVALID_ARGUMENT);
     for (i = 0; i < n_extra; ++i)
         if (extra[i])
-            bad |= BIT(ZT_ERR_UNSUPPORTED);
+            FIRST(bad, ZT_ERR_UNSUPPORTED);
 #define COVER(f)                                                          \
     if (offsetof(zt_options, f) + sizeof e.f <= size)                     \
         e.f = full->f;
@@ -352,31 +382,32 @@ static unsigned options_verdict(const zt_options *full, uint32_t size,
     COVER(reserved) COVER(samples_per_pixel) COVER(seed)
 #undef COVER
     if (e.mode != ZT_MODE_PIXEL && e.mode != ZT_MODE_PBRT3)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (e.scramble < -1 || e.scramble > 2)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
-    if ((e.flags & ~7u) || e.reserved)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
+    if ((e.flags & ~15u) || e.reserved)
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (e.mode == ZT_MODE_PBRT3 && e.sampled_dimensions < 0)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     spp = e.samples_per_pixel;
     if (spp <= 0)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     else if (spp > ((int64_t)1 << 31))
-        bad |= BIT(ZT_ERR_TOO_LARGE);
+        FIRST(bad, ZT_ERR_TOO_LARGE);
     else {
         for (r = 1; r < spp; r <<= 1)
             ;
         if (r != spp) {
             if (e.flags & ZT_FLAG_EXACT_SPP)
-                bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+                FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
             *rounds = 1;
         }
         spp = r;
     }
     if (e.mode == ZT_MODE_PBRT3 &&
-        ((e.scramble != ZT_SCRAMBLE_DEFAULT && e.scramble != ZT_SCRAMBLE_XOR) || e.seed))
-        bad |= BIT(ZT_ERR_UNSUPPORTED);
+        ((e.scramble != ZT_SCRAMBLE_DEFAULT && e.scramble != ZT_SCRAMBLE_XOR) || e.seed ||
+         (e.flags & ZT_FLAG_BLUE_NOISE)))
+        FIRST(bad, ZT_ERR_UNSUPPORTED);
     memset(out, 0, sizeof *out);
     out->mode = e.mode;
     out->scramble = e.scramble == ZT_SCRAMBLE_DEFAULT
@@ -518,15 +549,15 @@ static void op_request(world *w, reader *r, int kind)
     zt_status st;
     int k = kind - 1;
     if (m->started)
-        bad |= BIT(ZT_ERR_BAD_STATE);
+        FIRST(bad, ZT_ERR_BAD_STATE);
+    if (n > (1 << 30)) /* no such n is a power of two: TOO_LARGE first */
+        FIRST(bad, ZT_ERR_TOO_LARGE);
     if (n < 0 || !is_pow2_or_0(n))
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
-    if (n > (1 << 30))
-        bad |= BIT(ZT_ERR_TOO_LARGE);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (m->mode == ZT_MODE_PIXEL && n > 0 && m->spp * (int64_t)n > ((int64_t)1 << 32))
-        bad |= BIT(ZT_ERR_TOO_LARGE);
+        FIRST(bad, ZT_ERR_TOO_LARGE);
     if (m->mode == ZT_MODE_PBRT3 && n >= 0 && m->spp * (int64_t)(n > 1 ? n : 1) > ((int64_t)1 << 31))
-        bad |= BIT(ZT_ERR_TOO_LARGE);
+        FIRST(bad, ZT_ERR_TOO_LARGE);
     if (!bad) {
         /* Valid: skip what would be too big to run fast. */
         uint64_t c = (uint64_t)m->spp * (uint64_t)(n > 1 ? n : 1);
@@ -593,7 +624,7 @@ static void op_next(world *w)
     }
     moved(w);
     new_sample(m);
-    if (m->index < m->spp)
+    if (m->index < INT64_MAX) /* past spp too (zt_sample_number) */
         ++m->index;
     want = m->index < m->spp;
     ENSURE(ra == want, "next: 1 while samples remain", ra, want);
@@ -611,9 +642,9 @@ static void op_set(world *w, reader *r)
     if (u8(r) & 1u) /* an index inside the pixel */
         i = m->spp ? (int64_t)((uint64_t)i % (uint64_t)m->spp) : 0;
     if (!m->started)
-        bad |= BIT(ZT_ERR_BAD_STATE);
+        FIRST(bad, ZT_ERR_BAD_STATE);
     if (i < 0)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (!bad)
         moved(w);
     ra = zt_set_sample_number(w->a, i);
@@ -652,7 +683,9 @@ static zt_sampler *fresh_at(const model *m)
     return f;
 }
 
-static void op_get(world *w, int verify, int kind)
+/* One get on both handles; on success its value into *got (float or
+ * zt_float2, may be NULL) and 1. */
+static int op_get(world *w, int verify, int kind, void *got)
 {
     model *m = &w->m;
     int exact = m->mode == ZT_MODE_PIXEL;
@@ -666,8 +699,10 @@ static void op_get(world *w, int verify, int kind)
         m->last = st;
         if (st != ZT_OK) {
             ENSURE(fa == 0.0f && !signbit(fa), "failed get_1d is 0", 0, 0);
-            return;
+            return 0;
         }
+        if (got)
+            memcpy(got, &fa, sizeof fa);
         check_float(fa, exact);
         fb = zt_get_1d(w->b);
         ENSURE(memcmp(&fa, &fb, sizeof fa) == 0, "twin get_1d: same bits", m->index, d);
@@ -692,8 +727,10 @@ static void op_get(world *w, int verify, int kind)
         if (st != ZT_OK) {
             ENSURE(pa.x == 0.0f && pa.y == 0.0f && !signbit(pa.x) && !signbit(pa.y),
                    "failed get_2d is 0", 0, 0);
-            return;
+            return 0;
         }
+        if (got)
+            memcpy(got, &pa, sizeof pa);
         check_float(pa.x, exact);
         check_float(pa.y, exact);
         pb = zt_get_2d(w->b);
@@ -714,6 +751,7 @@ static void op_get(world *w, int verify, int kind)
     }
     if (m->dim[k] < INT32_MAX)
         ++m->dim[k];
+    return 1;
 }
 
 static void op_get_array(world *w, reader *r, int kind)
@@ -731,11 +769,11 @@ static void op_get_array(world *w, reader *r, int kind)
     else
         n = gi32(r); /* any count */
     if (!m->started)
-        bad |= BIT(ZT_ERR_BAD_STATE);
+        FIRST(bad, ZT_ERR_BAD_STATE);
     if (m->cursor[k] >= m->n_arr[k] || m->arr[k][m->cursor[k]] != n)
-        bad |= BIT(ZT_ERR_ARRAY_MISMATCH);
+        FIRST(bad, ZT_ERR_ARRAY_MISMATCH);
     if (m->index >= m->spp)
-        bad |= BIT(ZT_ERR_BAD_STATE);
+        FIRST(bad, ZT_ERR_BAD_STATE);
     pa = kind == 1 ? (const void *)zt_get_1d_array(w->a, n) : (const void *)zt_get_2d_array(w->a, n);
     st = zt_sampler_last_error(w->a);
     check_status(st, bad ? bad : BIT(ZT_OK), "get_array");
@@ -780,11 +818,11 @@ static void op_bulk(world *w, reader *r, int kind)
         return;
     }
     if (!out || d < 0)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (!m->started)
-        bad |= BIT(ZT_ERR_BAD_STATE);
+        FIRST(bad, ZT_ERR_BAD_STATE);
     if (m->mode == ZT_MODE_PBRT3 && d >= m->dims)
-        bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
+        FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     st = kind == 1 ? zt_pixel_1d(w->a, d, (float *)out) : zt_pixel_2d(w->a, d, (zt_float2 *)out);
     check_status(st, bad ? bad : BIT(ZT_OK), "pixel_*");
     m->last = st;
@@ -817,11 +855,58 @@ static void op_bulk(world *w, reader *r, int kind)
     free(outb);
 }
 
+/* Two handles given the same calls must give the same bits and statuses:
+ * a few gets, the next array of each kind (cursors as the model has
+ * them), a move to the next sample, and gets again. */
+static void twin_walk(const model *m, zt_sampler *x, zt_sampler *y, int steps)
+{
+    int j, k;
+    for (j = 0; j < 2 * steps + 1; ++j) {
+        float fx = zt_get_1d(x), fy = zt_get_1d(y);
+        zt_float2 px = zt_get_2d(x), py = zt_get_2d(y);
+        ENSURE(memcmp(&fx, &fy, sizeof fx) == 0 && memcmp(&px, &py, sizeof px) == 0,
+               "clones of twins: same bits", j, m->index);
+        ENSURE(zt_sampler_last_error(x) == zt_sampler_last_error(y),
+               "clones of twins: same status", zt_sampler_last_error(x), zt_sampler_last_error(y));
+        if (zt_sampler_last_error(x) == ZT_OK) {
+            check_float(fx, m->mode == ZT_MODE_PIXEL);
+            check_float(px.x, m->mode == ZT_MODE_PIXEL);
+            check_float(px.y, m->mode == ZT_MODE_PIXEL);
+        }
+        if (j == steps) {
+            for (k = 0; k < 2; ++k) {
+                int32_t n = m->cursor[k] < m->n_arr[k] ? m->arr[k][m->cursor[k]] : 1;
+                const void *ax = k ? (const void *)zt_get_2d_array(x, n)
+                                   : (const void *)zt_get_1d_array(x, n);
+                const void *ay = k ? (const void *)zt_get_2d_array(y, n)
+                                   : (const void *)zt_get_1d_array(y, n);
+                size_t bytes = (size_t)n * (k ? sizeof(zt_float2) : sizeof(float));
+                ENSURE((ax == NULL) == (ay == NULL), "clones of twins: same array answer", k, n);
+                ENSURE(zt_sampler_last_error(x) == zt_sampler_last_error(y),
+                       "clones of twins: same array status", k, n);
+                if (ax && ay && n > 0 && n <= MAX_ARRAY_N)
+                    ENSURE(memcmp(ax, ay, bytes) == 0, "clones of twins: same array", k, n);
+            }
+            ENSURE(zt_start_next_sample(x) == zt_start_next_sample(y), "clones of twins: next", 0,
+                   0);
+        }
+    }
+}
+
+/* zt_sampler_clone in whatever state the program has reached (before any
+ * pixel, mid-pixel, mid-sample, past the end, after failed calls on a but
+ * not on b): the clones of the twins are twins too, start with ZT_OK, and
+ * keep the sample index; PBRT3 takes the seed as an int32_t (so the twin
+ * is cloned with other high bits); PIXEL clones equal a fresh sampler of
+ * that seed (op_get's random-access check).  Then either the clones go on
+ * as the pair, the originals destroyed first, or they are compared for a
+ * short walk and dropped while the originals go on. */
 static void op_clone(world *w, reader *r)
 {
     model *m = &w->m;
     uint64_t seed = (uint64_t)gi64(r);
-    uint8_t how = u8(r);
+    uint8_t how = u8(r), hi = u8(r);
+    uint64_t seed_b = seed;
     zt_sampler *ca = NULL, *cb = NULL, *keep = (zt_sampler *)(void *)&ca;
     zt_status st;
     if (how & 1u) { /* out NULL */
@@ -836,28 +921,38 @@ static void op_clone(world *w, reader *r)
         ENSURE(out == keep, "failed clone leaves *out", 0, 0);
         return;
     }
+    if (m->mode == ZT_MODE_PBRT3)
+        seed_b ^= (uint64_t)hi << 32; /* only the low 32 bits count */
     st = zt_sampler_clone(w->a, seed, &ca);
     check_status(st, BIT(ZT_OK), "clone");
-    ENSURE(zt_sampler_clone(w->b, seed, &cb) == ZT_OK, "twin clone", 0, 0);
+    ENSURE(zt_sampler_clone(w->b, seed_b, &cb) == ZT_OK, "twin clone", 0, 0);
+    ENSURE(zt_sampler_last_error(ca) == ZT_OK && zt_sampler_last_error(cb) == ZT_OK,
+           "a clone starts with ZT_OK", zt_sampler_last_error(ca), zt_sampler_last_error(cb));
+    ENSURE(zt_samples_per_pixel(ca) == m->spp, "clone keeps spp", zt_samples_per_pixel(ca), m->spp);
+    ENSURE(zt_sample_number(ca) == (m->started ? m->index : -1), "clone keeps the sample index",
+           zt_sample_number(ca), m->index);
     if (how & 4u) {
-        /* The original keeps working and gives what its twin gives. */
+        /* The clones agree for a while; the originals go on, untouched. */
+        twin_walk(m, ca, cb, 1 + (how >> 5));
+        w->work += 64u;
         zt_sampler_destroy(ca);
         zt_sampler_destroy(cb);
         return;
     }
     release_held(w);
-    zt_sampler_destroy(w->a);
+    zt_sampler_destroy(w->a); /* the clones share nothing with them */
     zt_sampler_destroy(w->b);
     w->a = ca;
     w->b = cb;
-    if (m->mode == ZT_MODE_PIXEL)
+    if (m->mode == ZT_MODE_PIXEL) {
         m->seed = seed;
-    m->last = -1;
-    ENSURE(zt_samples_per_pixel(ca) == m->spp, "clone keeps spp", zt_samples_per_pixel(ca), m->spp);
-    /* The pixel_* record was the original's: a PIXEL clone with another
-     * seed gives other values; PBRT3 copies the tables. */
-    if (m->mode == ZT_MODE_PIXEL)
-        drop_bulk(m);
+        drop_bulk(m); /* the original's values; the clone's seed differs */
+    }
+    m->last = ZT_OK;
+    if (how & 8u) { /* check the clone at once, by random access too */
+        op_get(w, 1, 1, NULL);
+        op_get(w, 1, 2, NULL);
+    }
 }
 
 static void op_null(reader *r)
@@ -969,6 +1064,344 @@ static void op_query(world *w, reader *r)
     ENSURE(rc == want, "round_count", rc, want);
     ENSURE(zt_samples_per_pixel(w->a) == w->m.spp, "samples_per_pixel", zt_samples_per_pixel(w->a),
            w->m.spp);
+    ENSURE(zt_sample_number(w->a) == (w->m.started ? w->m.index : -1), "sample_number",
+           zt_sample_number(w->a), w->m.index);
+}
+
+/* ------------------------------------------------- the 1.1 sampling calls */
+
+/* zt_sample_1d/2d's status for one query (zt_sample_1d(3), in order):
+ * PBRT3 mode, a negative index or dimension, index >= spp.  The handle
+ * and out come before. */
+static zt_status query_verdict(const model *m, int64_t index, int32_t dim)
+{
+    if (m->mode == ZT_MODE_PBRT3)
+        return ZT_ERR_UNSUPPORTED;
+    if (index < 0 || dim < 0)
+        return ZT_ERR_INVALID_ARGUMENT;
+    if (index >= m->spp)
+        return ZT_ERR_TOO_LARGE;
+    return ZT_OK;
+}
+
+/* A query: the next value the sequential calls will give (then it must
+ * equal it), or any (pixel, index, dim), biased to valid ones. */
+typedef struct query {
+    int32_t x, y, dim;
+    int64_t index;
+} query;
+
+static query read_query(const model *m, reader *r)
+{
+    query q;
+    uint8_t sel = u8(r);
+    q.x = (sel & 1u) ? gi32(r) : (int32_t)(u8(r) % 8u) - 4;
+    q.y = (sel & 2u) ? gi32(r) : (int32_t)(u8(r) % 8u) - 4;
+    q.index = (sel & 4u) ? gi64(r) : (int64_t)(u32(r) % (uint64_t)(m->spp > 0 ? m->spp : 1));
+    q.dim = (sel & 8u) ? gi32(r) : (int32_t)(u8(r) % 40u);
+    return q;
+}
+
+/* The value of q by the sequential calls of a fresh sampler (PIXEL). */
+static void sequential_value(const model *m, const query *q, int kind, void *out)
+{
+    zt_options o;
+    zt_sampler *f = NULL;
+    int32_t j;
+    zt_options_init(&o);
+    o.scramble = m->scramble;
+    o.flags = m->flags;
+    o.samples_per_pixel = m->spp;
+    o.seed = m->seed;
+    ENSURE(zt_sampler_create(&o, &f) == ZT_OK, "fresh create", 0, 0);
+    ENSURE(zt_start_pixel(f, q->x, q->y) == ZT_OK, "fresh start", 0, 0);
+    ENSURE(zt_set_sample_number(f, q->index) == 1, "fresh set", q->index, m->spp);
+    for (j = 0; j <= q->dim; ++j) {
+        if (kind == 1) {
+            float v = zt_get_1d(f);
+            memcpy(out, &v, sizeof v);
+        } else {
+            zt_float2 v = zt_get_2d(f);
+            memcpy(out, &v, sizeof v);
+        }
+    }
+    zt_sampler_destroy(f);
+}
+
+/* zt_sample_1d / _2d: the documented status; const (last_error as it
+ * was: the main loop checks); the twin agrees; PIXEL: the value is the
+ * sequential one (the very next get of a, or, 1 in 4, a fresh sampler's),
+ * and the _many form of the same single query gives the same bits. */
+static void op_sample(world *w, reader *r)
+{
+    model *m = &w->m;
+    uint8_t how = u8(r);
+    int kind = (how & 1u) ? 2 : 1, next = (how & 2u) != 0 && w->a && in_sample(m);
+    int null_out = (how & 0x1cu) == 0x1cu; /* 1 in 8 */
+    zt_float2 va = {-1.0f, -1.0f}, vb = {-2.0f, -2.0f}, vs = {-3.0f, -3.0f};
+    query q = read_query(m, r);
+    zt_status want, st, sb;
+    if (next) {
+        q.x = m->px;
+        q.y = m->py;
+        q.index = m->index;
+        q.dim = m->dim[kind - 1];
+    }
+    want = !w->a || null_out ? ZT_ERR_INVALID_ARGUMENT : query_verdict(m, q.index, q.dim);
+    st = kind == 1 ? zt_sample_1d(w->a, q.x, q.y, q.index, q.dim, null_out ? NULL : &va.x)
+                   : zt_sample_2d(w->a, q.x, q.y, q.index, q.dim, null_out ? NULL : &va);
+    check_status(st, BIT(want), "sample_1d/2d");
+    if (st != ZT_OK) {
+        ENSURE(va.x == -1.0f && va.y == -1.0f, "failed sample_*: nothing written", st, 0);
+        return;
+    }
+    sb = kind == 1 ? zt_sample_1d(w->b, q.x, q.y, q.index, q.dim, &vb.x)
+                   : zt_sample_2d(w->b, q.x, q.y, q.index, q.dim, &vb);
+    ENSURE(sb == ZT_OK && memcmp(&va, &vb, kind * sizeof(float)) == 0, "twin sample_*", q.index,
+           q.dim);
+    check_float(va.x, 1);
+    if (kind == 2)
+        check_float(va.y, 1);
+    ENSURE(va.y == -1.0f || kind == 2, "sample_1d writes one float", 0, 0);
+    {
+        zt_float2 vm = {-4.0f, -4.0f};
+        st = kind == 1 ? zt_sample_1d_many(w->a, 1, &q.x, &q.y, &q.index, &q.dim, &vm.x)
+                       : zt_sample_2d_many(w->a, 1, &q.x, &q.y, &q.index, &q.dim, &vm);
+        ENSURE(st == ZT_OK && memcmp(&va, &vm, kind * sizeof(float)) == 0,
+               "sample_*_many of one query = sample_*", q.index, q.dim);
+    }
+    if (next) {
+        /* the sequential get of a (and b) right after: the same bits */
+        ENSURE(op_get(w, 0, kind, &vs) && memcmp(&va, &vs, kind * sizeof(float)) == 0,
+               "sample_* = the next sequential get", q.index, q.dim);
+    } else if (q.dim <= 64 && (how & 0x60u) == 0) { /* 1 in 4: a sampler is made */
+        sequential_value(m, &q, kind, &vs);
+        ENSURE(memcmp(&va, &vs, kind * sizeof(float)) == 0, "sample_* = the sequential value",
+               q.index, q.dim);
+        w->work += (uint64_t)q.dim + 8u;
+    }
+}
+
+/* zt_sample_1d_many / _2d_many over up to 40 queries (the 8-lane paths and
+ * their tails), some invalid: the status of the first failing query (the
+ * handle, then NULL arrays, first; n == 0 is ZT_OK), nothing written on
+ * failure, and each value the single query's. */
+static void op_sample_many(world *w, reader *r)
+{
+    model *m = &w->m;
+    uint8_t how = u8(r);
+    int kind = (how & 1u) ? 2 : 1;
+    size_t n = u8(r) % 41u, i, elem = kind == 1 ? sizeof(float) : sizeof(zt_float2);
+    int null_which = (how >> 1) & 7u; /* 1..5: that pointer NULL */
+    int32_t *x = (int32_t *)calloc(n + 1, sizeof *x), *y = (int32_t *)calloc(n + 1, sizeof *y);
+    int32_t *dim = (int32_t *)calloc(n + 1, sizeof *dim);
+    int64_t *index = (int64_t *)calloc(n + 1, sizeof *index);
+    unsigned char *out = (unsigned char *)malloc((n + 1) * elem), *outb;
+    zt_status want = ZT_OK, st;
+    outb = (unsigned char *)malloc((n + 1) * elem);
+    if (!x || !y || !dim || !index || !out || !outb)
+        goto done;
+    for (i = 0; i < n; ++i) {
+        query q = read_query(m, r);
+        x[i] = q.x;
+        y[i] = q.y;
+        index[i] = q.index;
+        dim[i] = q.dim;
+    }
+    if (!w->a)
+        want = ZT_ERR_INVALID_ARGUMENT;
+    else if (n == 0)
+        want = ZT_OK;
+    else if (null_which >= 1 && null_which <= 5)
+        want = ZT_ERR_INVALID_ARGUMENT;
+    else
+        for (i = 0; i < n && want == ZT_OK; ++i)
+            want = query_verdict(m, index[i], dim[i]);
+    memset(out, 0xa5, (n + 1) * elem);
+    {
+        const int32_t *px = null_which == 1 ? NULL : x, *py = null_which == 2 ? NULL : y;
+        const int64_t *pi = null_which == 3 ? NULL : index;
+        const int32_t *pd = null_which == 4 ? NULL : dim;
+        void *po = null_which == 5 ? NULL : out;
+        st = kind == 1 ? zt_sample_1d_many(w->a, n, px, py, pi, pd, (float *)po)
+                       : zt_sample_2d_many(w->a, n, px, py, pi, pd, (zt_float2 *)po);
+    }
+    check_status(st, BIT(want), "sample_*_many");
+    for (i = (st == ZT_OK ? n : 0) * elem; i < (n + 1) * elem; ++i)
+        ENSURE(out[i] == 0xa5, "sample_*_many writes out[0 .. n-1] only, nothing on failure", i,
+               st);
+    if (st != ZT_OK || n == 0)
+        goto done;
+    st = kind == 1 ? zt_sample_1d_many(w->b, n, x, y, index, dim, (float *)outb)
+                   : zt_sample_2d_many(w->b, n, x, y, index, dim, (zt_float2 *)outb);
+    ENSURE(st == ZT_OK && memcmp(out, outb, n * elem) == 0, "twin sample_*_many", n, 0);
+    for (i = 0; i < n; ++i) {
+        zt_float2 v = {-1.0f, -1.0f};
+        st = kind == 1 ? zt_sample_1d(w->a, x[i], y[i], index[i], dim[i], &v.x)
+                       : zt_sample_2d(w->a, x[i], y[i], index[i], dim[i], &v);
+        ENSURE(st == ZT_OK && memcmp(&v, out + i * elem, elem) == 0,
+               "sample_*_many[i] = sample_* of query i", i, dim[i]);
+        check_float(v.x, 1);
+        if (kind == 2)
+            check_float(v.y, 1);
+    }
+    w->work += 4u * n;
+done:
+    free(x);
+    free(y);
+    free(dim);
+    free(index);
+    free(out);
+    free(outb);
+}
+
+/* ------------------------------------------- stateless calls at huge n */
+
+#ifdef ZT_FUZZ_BIGBUF
+/* Calls that run to n = 2^32 - 1 (2-30 s each) are allowed this many
+ * times per process: ZT_FUZZ_FULL_N (default 0; fuzz.mk's fuzz-ci gives
+ * 1, so each CI run takes one of them to the end).  The others stop the
+ * writer after a few windows. */
+static long full_runs_left = -1;
+static int huge_off;
+
+typedef struct huge_check {
+    const void *ref; /* the first ref_n elements, from a small call */
+    size_t ref_bytes, elem;
+    int floats;
+    int bad;         /* 1 a prefix differs, 2 a float not in [0,1) or unwritten */
+    long sentinels;  /* u32: words equal to the sentinel (legitimately <= 2) */
+} huge_check;
+
+static void huge_retire(bigbuf *b, unsigned char *lo, unsigned char *end, long k)
+{
+    huge_check *h = (huge_check *)b->user;
+    size_t off = (size_t)(lo - b->out), len = (size_t)(end - lo), i;
+    const uint32_t *w = (const uint32_t *)(void *)lo;
+    (void)k;
+    if (off < h->ref_bytes &&
+        memcmp(lo, (const unsigned char *)h->ref + off,
+               len < h->ref_bytes - off ? len : h->ref_bytes - off) != 0)
+        h->bad = 1;
+    if (h->floats) {
+        if (bigbuf_any_not_unit_float(w, len / 4u))
+            h->bad = 2;
+    } else if (bigbuf_any_sentinel(w, len / 4u)) {
+        for (i = 0; i < len / 4u; ++i)
+            h->sentinels += w[i] == BIGBUF_SENTINEL;
+    }
+}
+
+/* One of the five stateless calls at n = 2^32 - 1 - (0 .. 15) into a
+ * guarded reservation (bigbuf.h): it starts at out[0], writes in order,
+ * nothing below out, and its first elements are those of the same call
+ * with a small n; the writer is stopped after three 4 KiB windows.  With
+ * a full run left: 2 MiB windows to the end, which must come with ZT_OK,
+ * nothing at or past out[n], every element written and every float in
+ * [0, 1). */
+static void op_stateless_huge(world *w, reader *r)
+{
+    static bigbuf b;
+    uint8_t how = u8(r);
+    uint32_t n = 0xffffffffu - (u8(r) & 0x0fu);
+    uint32_t sx = (uint32_t)gi32(r), sy = (uint32_t)gi32(r);
+    uint64_t seed = (uint64_t)gi64(r);
+    unsigned fn = how % 5u;
+    size_t elem = fn == 0 || fn == 2 ? 4u : 8u, win;
+    huge_check h;
+    volatile zt_status st = -1;
+    int full;
+    uint32_t ref_n;
+    void *ref;
+    if (full_runs_left < 0) {
+        const char *e = getenv("ZT_FUZZ_FULL_N"), *off = getenv("ZT_FUZZ_HUGE");
+        full_runs_left = e ? atol(e) : 0;
+        /* ZT_FUZZ_HUGE=0: none (valgrind reports the guarded writes) */
+        huge_off = off && strcmp(off, "0") == 0;
+    }
+    if (huge_off)
+        return;
+    full = full_runs_left > 0;
+    win = full ? (size_t)2 << 20 : (size_t)4096;
+    if (full)
+        --full_runs_left;
+    /* the elements of windows 0 and 1, compared with a small call */
+    ref_n = (uint32_t)(2 * win / elem);
+    ref = malloc((size_t)ref_n * elem);
+    if (!ref)
+        return;
+    switch (fn) {
+    case 0: st = zt_van_der_corput(ref_n, sx, (float *)ref); break;
+    case 1: st = zt_sobol02(ref_n, sx, sy, (zt_float2 *)ref); break;
+    case 2: st = zt_van_der_corput_u32(ref_n, sx, (uint32_t *)ref); break;
+    case 3: st = zt_sobol02_u32(ref_n, sx, sy, (uint32_t *)ref); break;
+    default: st = zt_sobol02_owen(ref_n, seed, (zt_float2 *)ref); break;
+    }
+    ENSURE(st == ZT_OK, "small stateless call", st, ref_n);
+    if (!bigbuf_open(&b, (size_t)n * elem, win)) {
+        free(ref); /* no address space (valgrind): nothing to check */
+        return;
+    }
+    memset(&h, 0, sizeof h);
+    h.ref = ref;
+    h.elem = elem;
+    h.floats = fn == 0 || fn == 1 || fn == 4;
+    /* out is at the end of window 0, so windows 0 and 1 hold fewer than
+     * ref_n elements: all compared */
+    h.ref_bytes = (size_t)ref_n * elem;
+    b.retire = huge_retire;
+    b.user = &h;
+    b.stop_at = full ? -1 : 3;
+    st = -1;
+    if (sigsetjmp(b.jmp, 1) == 0) {
+        switch (fn) {
+        case 0: st = zt_van_der_corput(n, sx, (float *)(void *)b.out); break;
+        case 1: st = zt_sobol02(n, sx, sy, (zt_float2 *)(void *)b.out); break;
+        case 2: st = zt_van_der_corput_u32(n, sx, (uint32_t *)(void *)b.out); break;
+        case 3: st = zt_sobol02_u32(n, sx, sy, (uint32_t *)(void *)b.out); break;
+        default: st = zt_sobol02_owen(n, seed, (zt_float2 *)(void *)b.out); break;
+        }
+    }
+    if (b.fault == BIGBUF_STOPPED && b.cur >= 1) /* window 1 is whole; 2 is not */
+        huge_retire(&b, b.origin + b.win, b.origin + 2 * b.win, 1);
+    if (b.fault == BIGBUF_NONE)
+        bigbuf_finish(&b);
+    if (full || b.fault != BIGBUF_STOPPED)
+        fprintf(stderr, "stateless call %u at n = %#x to the end: fault %d, status %d, %ld windows\n",
+                fn, (unsigned)n, (int)b.fault, (int)st, b.windows);
+    ENSURE(b.fault != BIGBUF_PAST_END, "huge n: no write at out[n] or past it", fn, b.fault_off);
+    ENSURE(b.fault != BIGBUF_BEHIND && b.fault != BIGBUF_SKIPPED, "huge n: writes in order", fn,
+           b.fault_off);
+    ENSURE(b.fault != BIGBUF_NO_MAP, "huge n: window mapped", fn, 0);
+    ENSURE(full ? b.fault == BIGBUF_NONE && st == ZT_OK && b.cur == b.last
+                : b.fault == BIGBUF_STOPPED,
+           "huge n: the call ran (to the end when full)", b.fault, st);
+    ENSURE(!b.before_out, "huge n: nothing written before out[0]", fn, 0);
+    ENSURE(h.bad != 1, "huge n: the first elements equal the small call's", fn, n);
+    ENSURE(h.bad != 2, "huge n: every float in [0, 1) and written", fn, n);
+    ENSURE(h.sentinels <= 2, "huge n: every u32 word written", fn, h.sentinels);
+    bigbuf_close(&b);
+    free(ref);
+    w->work += 4096u;
+}
+#endif
+
+/* Op 19: the 1.1 calls and the huge stateless calls. */
+static void op_more(world *w, reader *r, const char **name)
+{
+    switch (u8(r) % 4u) {
+    case 0: case 1: op_sample(w, r); *name = "sample_1d/2d"; break;
+    case 2: op_sample_many(w, r); *name = "sample_*_many"; break;
+    default:
+#ifdef ZT_FUZZ_BIGBUF
+        if (!w->huge_done) { /* one per input: each maps 16-32 GiB of address space */
+            w->huge_done = 1;
+            op_stateless_huge(w, r);
+        }
+#endif
+        *name = "stateless huge n";
+        break;
+    }
 }
 
 /* A whole pixel the way a renderer walks it: every sample, a few gets and
@@ -985,9 +1418,9 @@ static void op_walk(world *w, reader *r)
         return;
     for (s = 0; s < m->spp + 1; ++s) {
         for (j = 0; j < g1; ++j)
-            op_get(w, 0, 1);
+            op_get(w, 0, 1, NULL);
         for (j = 0; j < g2; ++j)
-            op_get(w, 0, 2);
+            op_get(w, 0, 2, NULL);
         while (m->cursor[0] < m->n_arr[0] && m->arr[0][m->cursor[0]] <= 64 && m->index < m->spp) {
             uint8_t right[1] = {1};
             reader rr = {right, 1};
@@ -1032,8 +1465,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 2: op_start_pixel(&w, &r); name = "start_pixel"; break;
         case 3: op_next(&w); name = "next"; break;
         case 4: op_set(&w, &r); name = "set_sample_number"; break;
-        case 5: case 6: op_get(&w, (u8(&r) & 7u) == 0, 1); name = "get_1d"; break;
-        case 7: case 8: op_get(&w, (u8(&r) & 7u) == 0, 2); name = "get_2d"; break;
+        case 5: case 6: op_get(&w, (u8(&r) & 7u) == 0, 1, NULL); name = "get_1d"; break;
+        case 7: case 8: op_get(&w, (u8(&r) & 7u) == 0, 2, NULL); name = "get_2d"; break;
         case 9: op_get_array(&w, &r, 1); name = "get_1d_array"; break;
         case 10: op_get_array(&w, &r, 2); name = "get_2d_array"; break;
         case 11: op_bulk(&w, &r, 1); name = "pixel_1d"; break;
@@ -1044,7 +1477,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 16: op_create(&w, &r); name = "destroy+create"; break;
         case 17: op_null(&r); name = "null"; break;
         case 18: op_stateless(&w, &r); name = "stateless"; break;
-        default: op_create(&w, &r); name = "destroy+create"; break;
+        default: op_more(&w, &r, &name); break;
         }
         check_last(&w, name);
         if (trace)
