@@ -37,9 +37,27 @@ typedef struct zt_mode {
 extern const zt_mode zt_mode_pbrt3;
 extern const zt_mode zt_mode_pixel;
 
+/* The dimensions whose values PIXEL mode caches (pixel.h). */
+enum { ZT_CACHE_DIMS = 32 };
+
+/* s->tag when no get can be served (before zt_start_pixel, past the last
+ * sample): never a cache tag (block tags are < 2^27, sample tags have the
+ * top bit set). */
+#define ZT_TAG_NONE 0x7fffffffu
+
 struct zt_sampler {
+    /* What a cache hit of zt_get_1d / zt_get_2d reads, first. */
     uint32_t magic;
     zt_status last_error;
+    int32_t dim[2]; /* 1D and 2D dimension counters */
+    uint32_t tag;   /* PIXEL: the current sample's cache tag (pixel.h);
+                       ZT_TAG_NONE when the gets may not run */
+    uint32_t slot;  /* PIXEL: its place in the cache */
+    struct zt_cache *cache; /* PIXEL: the cached values; else NULL */
+    /* tag1[d] / tag2[d]: which block or sample cache->v1[d] / the 2D
+     * values hold (0: none; PBRT3 mode: always 0) */
+    uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
+
     zt_options opt; /* validated: spp rounded, scramble resolved */
     const zt_mode *mode;
     int started;    /* a zt_start_pixel has happened */
@@ -47,10 +65,6 @@ struct zt_sampler {
     int64_t index;  /* current sample */
     int ready;      /* started and index < spp: the gets may run */
     int sequential; /* reached by zt_start_pixel / zt_start_next_sample */
-    uint32_t tag;   /* PIXEL: zt_pixel_tag(index), the sample's cache tag */
-    uint32_t slot;  /* PIXEL: zt_pixel_slot(index), its place in a block */
-    struct zt_cache *cache; /* PIXEL: the block cache (pixel.h); else NULL */
-    int32_t dim[2]; /* 1D and 2D dimension counters */
     int32_t cursor[2];   /* 1D and 2D array cursors */
     int32_t n_arrays[2]; /* arrays requested */
     int32_t cap_arrays[2];

@@ -245,66 +245,84 @@ static inline ZT_TARGET_AVX2 void store_xy(float *o, __m256 fx, __m256 fy)
 /* --------------------------------------- one pattern, consecutive points */
 
 /*
- * The sequence indices of the aligned batch g .. g + 7 (g = base | first):
- * the permutation maps it onto the aligned block high * 8 (one scalar
- * hash per batch), and within it by one of the 128 nested 3-bit
- * permutations (a table row).  j = (high << 3) | low[l].  The second
+ * A batch is an aligned block of eight points g .. g + 7 (g = base |
+ * first, g % 8 == 0, bits >= 3): the permutation maps it onto the aligned
+ * block high * 8, and within it by one of the 128 nested 3-bit
+ * permutations f (a table row): j = (high << 3) | low[f][l].  The second
  * Sobol' coordinate is linear over GF(2), so sobol1(j) = sobol1(high << 3)
- * ^ sobol1(low[l]), the second part from a table too.  Needs g % 8 == 0,
- * bits >= 3.
+ * ^ sobol1(low[f][l]), the second part from a table too.
+ *
+ * What depends on the batch only (high, f, sobol1(high << 3)) is computed
+ * for eight consecutive batches at once, one batch per lane: a fill of
+ * 32 samples pays one vector prelude instead of four scalar ones.
  */
+typedef struct batch_heads {
+    uint32_t j[8], y[8], f[8]; /* high << 3, sobol1 of it, the row */
+} batch_heads;
+
+static inline ZT_TARGET_AVX2 void heads_x8(const zt_pattern *p, uint32_t hi0, batch_heads *h)
+{
+    V hi = _mm256_add_epi32(set1(hi0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    V high = hi, f = _mm256_setzero_si256();
+    if (p->shuffle) {
+        f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, set1(p->k.low))), set1(0x7fu));
+        high = _mm256_setzero_si256();
+        if (p->bits > 3u) {
+            __m128i up = _mm_cvtsi32_si128((int)(35u - p->bits)); /* 32 - (bits - 3) */
+            high = _mm256_srl_epi32(
+                rev32x8(nest_rev_x8(rev32x8(_mm256_sll_epi32(hi, up)), set1(p->k.perm))), up);
+        }
+    }
+    high = _mm256_slli_epi32(high, 3);
+    _mm256_storeu_si256((V *)(void *)h->j, high);
+    _mm256_storeu_si256((V *)(void *)h->y, sobol1_rev_x8(high));
+    _mm256_storeu_si256((V *)(void *)h->f, f);
+}
+
 typedef struct batch_index {
     V j, y; /* sequence index; its second coordinate, reversed */
 } batch_index;
 
-static inline ZT_TARGET_AVX2 batch_index index_x8(const zt_pattern *p, uint32_t first)
+static inline ZT_TARGET_AVX2 batch_index batch_x8(const batch_heads *h, unsigned b)
 {
-    uint32_t g = p->base | first, hi = g >> 3, high = hi, f = 0;
+    const uint8_t *row = zt_low3_table[h->f[b]], *row_y = zt_low3_sobol1[h->f[b]];
     batch_index r;
-    V low, low_y;
-    if (p->shuffle) {
-        high = p->bits > 3u ? zt_index_high(hi, p->k.perm, p->bits - 3u) : 0u;
-        f = zt_low3_flips(hi, p->k.low);
-    }
-    low = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)zt_low3_table[f]));
-    low_y = _mm256_cvtepu8_epi32(
-        _mm_loadl_epi64((const __m128i *)(const void *)zt_low3_sobol1[f]));
-    r.j = _mm256_or_si256(set1(high << 3), low);
-    r.y = _mm256_xor_si256(set1(zt_sobol1_rev(high << 3)), low_y);
+    r.j = _mm256_or_si256(set1(h->j[b]),
+                          _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)row)));
+    r.y = _mm256_xor_si256(
+        set1(h->y[b]), _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)row_y)));
     return r;
 }
 
 /* The batches cover aligned blocks of eight; the caller's range must
  * start on one (always so in PIXEL mode).  They return how many points
- * they wrote; the scalar loop does the rest. */
-static ZT_TARGET_AVX2 uint32_t fill_1d_avx2(const zt_pattern *p, uint32_t base, uint32_t n,
-                                            float *out)
-{
-    uint32_t e = 0;
-    V kx = set1(p->k.x);
-    if ((p->base | base) % 8 != 0 || p->bits < 3)
-        return 0;
-    for (; n - e >= 8; e += 8) /* e <= n; e + 8 would wrap */
-        store_ps(out + e, exact_x8(scramble_x8(p->scramble, index_x8(p, base + e).j, kx)));
-    return e;
-}
-
-static ZT_TARGET_AVX2 uint32_t fill_2d_avx2(const zt_pattern *p, uint32_t base, uint32_t n,
-                                            float *out, float *ys)
+ * they wrote; the scalar loop does the rest.  ys == NULL: x and y
+ * interleaved into out; else x to out, y to ys. */
+static ZT_TARGET_AVX2 uint32_t fill_avx2(const zt_pattern *p, uint32_t base, uint32_t n,
+                                         float *out, float *ys, int two)
 {
     uint32_t e = 0;
     V kx = set1(p->k.x), ky = set1(p->k.y);
+    batch_heads h;
     if ((p->base | base) % 8 != 0 || p->bits < 3)
         return 0;
-    for (; n - e >= 8; e += 8) {
-        batch_index b = index_x8(p, base + e);
-        __m256 fx = exact_x8(scramble_x8(p->scramble, b.j, kx));
-        __m256 fy = exact_x8(scramble_x8(p->scramble, b.y, ky));
-        if (ys) { /* x and y to separate arrays: no interleaving */
-            store_ps(out + e, fx);
-            store_ps(ys + e, fy);
-        } else {
-            store_xy(out + 2 * (size_t)e, fx, fy);
+    while (n - e >= 8) { /* e <= n; e + 8 would wrap */
+        unsigned b, nb = (n - e) / 8u;
+        heads_x8(p, (p->base | (base + e)) >> 3, &h);
+        for (b = 0; b < nb && b < 8u; ++b, e += 8) {
+            batch_index r = batch_x8(&h, b);
+            __m256 fx = exact_x8(scramble_x8(p->scramble, r.j, kx));
+            if (!two) {
+                store_ps(out + e, fx);
+            } else {
+                __m256 fy = exact_x8(scramble_x8(p->scramble, r.y, ky));
+                if (ys) { /* the block cache: no interleaving */
+                    store_ps(out + e, fx);
+                    store_ps(ys + e, fy);
+                } else {
+                    store_xy(out + 2 * (size_t)e, fx, fy);
+                }
+            }
         }
     }
     return e;
@@ -378,8 +396,8 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
             g = _mm256_or_si256(g, _mm256_sll_epi32(m, _mm_cvtsi32_si128((int)c->pixel_bits)));
         }
     }
-    u = hash32x8(_mm256_xor_si256(X, hash32x8(_mm256_xor_si256(vd, set1(c->words[0])))));
-    v = hash32x8(_mm256_xor_si256(Y, hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
+    u = hash32x8(_mm256_xor_si256(X, _mm256_xor_si256(mul(vd, ZT_KEY_M_A), set1(c->words[0]))));
+    v = hash32x8(_mm256_xor_si256(Y, _mm256_xor_si256(mul(vd, ZT_KEY_M_B), set1(c->words[1]))));
     kp = hash32x8(_mm256_xor_si256(u, v));
     r.kx = hash32x8(_mm256_add_epi32(u, v));
     r.ky = want_y ? hash32x8(_mm256_sub_epi32(u, v)) : r.kx;
@@ -393,8 +411,8 @@ static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, 
                                           uint32_t dim0, zt_dims *out)
 {
     V vd = _mm256_add_epi32(set1(dim0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-    V u = hash32x8(_mm256_xor_si256(set1(X), hash32x8(_mm256_xor_si256(vd, set1(c->words[0])))));
-    V v = hash32x8(_mm256_xor_si256(set1(Y), hash32x8(_mm256_xor_si256(vd, set1(c->words[1])))));
+    V u = hash32x8(_mm256_xor_si256(set1(X), _mm256_xor_si256(mul(vd, ZT_KEY_M_A), set1(c->words[0]))));
+    V v = hash32x8(_mm256_xor_si256(set1(Y), _mm256_xor_si256(mul(vd, ZT_KEY_M_B), set1(c->words[1]))));
     V kp = hash32x8(_mm256_xor_si256(u, v));
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
     _mm256_storeu_si256((V *)(void *)out->low, _mm256_xor_si256(kp, set1(ZT_KEY_C_LOW)));
@@ -432,6 +450,111 @@ static ZT_TARGET_AVX2 size_t query_2d_avx2(const zt_query_config *c, size_t n,
     return e;
 }
 
+/* ------------------------------------------------------- one query */
+
+/* One query, its independent strands side by side in the lanes of
+ * 128-bit registers: (u, v); then (perm, x, y) hashed at once; the two
+ * coordinates scrambled and reversed at once.  The rest is scalar. */
+typedef __m128i V4;
+
+static inline ZT_TARGET_AVX2 V4 set4(uint32_t v)
+{
+    return _mm_set1_epi32((int)v);
+}
+
+static inline ZT_TARGET_AVX2 V4 hash32x4(V4 x)
+{
+    x = _mm_xor_si128(x, _mm_srli_epi32(x, 16));
+    x = _mm_mullo_epi32(x, set4(0x7feb352du));
+    x = _mm_xor_si128(x, _mm_srli_epi32(x, 15));
+    x = _mm_mullo_epi32(x, set4(0x846ca68bu));
+    return _mm_xor_si128(x, _mm_srli_epi32(x, 16));
+}
+
+static inline ZT_TARGET_AVX2 V4 rev32x4(V4 v)
+{
+    return _mm256_castsi256_si128(rev32x8(_mm256_castsi128_si256(v)));
+}
+
+static inline ZT_TARGET_AVX2 uint32_t rev1(uint32_t v)
+{
+    return (uint32_t)_mm_cvtsi128_si32(rev32x4(_mm_cvtsi32_si128((int)v)));
+}
+
+static inline ZT_TARGET_AVX2 V4 owen_rev_x4(V4 x, V4 key)
+{
+    x = _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x3d20adeau)));
+    x = _mm_add_epi32(x, key);
+    x = _mm_mullo_epi32(x, _mm_or_si128(_mm_srli_epi32(key, 16), set4(1u)));
+    x = _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x05526c56u)));
+    return _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x53a22864u)));
+}
+
+/* zt_query_pattern's keys and zt_pattern_index for one query: j in lane
+ * 0 of the result, the scramble keys x, y in lanes 1, 2 of *keys. */
+static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_t x, int32_t y,
+                                                uint32_t q, uint32_t dim, V4 *keys)
+{
+    uint32_t X = (uint32_t)x, Y = (uint32_t)y, g = q, perm;
+    V4 ab, uv, u, v, mix;
+    if (c->blue) {
+        X >>= c->blue_shift;
+        Y >>= c->blue_shift;
+        if (c->blue_shift)
+            g |= zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
+    }
+    ab = _mm_setr_epi32((int)zt_dim_word_a(c->words, dim), (int)zt_dim_word_b(c->words, dim), 0, 0);
+    uv = hash32x4(_mm_xor_si128(ab, _mm_setr_epi32((int)X, (int)Y, 0, 0)));
+    u = _mm_shuffle_epi32(uv, 0x00);
+    v = _mm_shuffle_epi32(uv, 0x55);
+    /* lanes: u ^ v, u + v, u - v */
+    mix = _mm_blend_epi16(_mm_xor_si128(u, v), _mm_add_epi32(u, v), 0x0c);
+    mix = _mm_blend_epi16(mix, _mm_sub_epi32(u, v), 0x30);
+    *keys = hash32x4(mix);
+    perm = (uint32_t)_mm_cvtsi128_si32(*keys);
+    if (!c->shuffle)
+        return g;
+    if (c->bits < 3u)
+        return zt_index_perm(g, perm, perm ^ ZT_KEY_C_LOW, c->bits);
+    {
+        uint32_t hi = g >> 3, high = 0;
+        if (c->bits > 3u) {
+            unsigned nb = c->bits - 3u;
+            high = rev1(zt_nest_rev(rev1(hi << (32u - nb)), perm)) >> (32u - nb);
+        }
+        return (high << 3) | zt_low3_table[zt_low3_flips(hi, perm ^ ZT_KEY_C_LOW)][g & 7u];
+    }
+}
+
+static ZT_TARGET_AVX2 float one_1d_avx2(const zt_query_config *c, int32_t x, int32_t y,
+                                        uint32_t q, uint32_t dim)
+{
+    V4 keys;
+    uint32_t j = one_index(c, x, y, q, dim, &keys);
+    uint32_t kx = (uint32_t)_mm_extract_epi32(keys, 1);
+    return zt_float_exact(zt_pattern_scramble(c->scramble, j, kx));
+}
+
+static ZT_TARGET_AVX2 zt_float2 one_2d_avx2(const zt_query_config *c, int32_t x, int32_t y,
+                                            uint32_t q, uint32_t dim)
+{
+    V4 keys, r, kxy;
+    uint32_t j = one_index(c, x, y, q, dim, &keys);
+    __m128 f;
+    zt_float2 out;
+    r = _mm_setr_epi32((int)j, (int)zt_sobol1_rev(j), 0, 0);
+    kxy = _mm_srli_si128(keys, 4); /* x, y in lanes 0, 1 */
+    if (c->scramble == ZT_SCRAMBLE_OWEN)
+        r = rev32x4(owen_rev_x4(r, kxy));
+    else if (c->scramble == ZT_SCRAMBLE_XOR)
+        r = _mm_xor_si128(rev32x4(r), kxy);
+    else
+        r = rev32x4(r);
+    f = _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(r, 8)), _mm_set1_ps(0x1p-24f));
+    _mm_storel_pi((__m64 *)(void *)&out, f);
+    return out;
+}
+
 /* --------------------------------------------------------- dispatch */
 
 static int have_avx2(void)
@@ -444,7 +567,7 @@ int zt_fill_1d_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *out)
     uint32_t done;
     if (!have_avx2())
         return 0;
-    done = fill_1d_avx2(p, base, n, out);
+    done = fill_avx2(p, base, n, out, NULL, 0);
     zt_fill_1d_scalar(p, base + done, n - done, out + done);
     return 1;
 }
@@ -454,7 +577,7 @@ int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *o
     uint32_t done;
     if (!have_avx2())
         return 0;
-    done = fill_2d_avx2(p, base, n, &out[0].x, NULL);
+    done = fill_avx2(p, base, n, &out[0].x, NULL, 1);
     zt_fill_2d_scalar(p, base + done, n - done, out + done);
     return 1;
 }
@@ -465,7 +588,7 @@ int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float 
     uint32_t done;
     if (!have_avx2())
         return 0;
-    done = fill_2d_avx2(p, base, n, xs, ys);
+    done = fill_avx2(p, base, n, xs, ys, 1);
     zt_fill_2d_split_scalar(p, base + done, n - done, xs + done, ys + done);
     return 1;
 }
@@ -515,6 +638,24 @@ int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t d
     out->bits = c->bits;
     out->shuffle = c->shuffle;
     out->scramble = c->scramble;
+    return 1;
+}
+
+int zt_query_one_1d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, float *out)
+{
+    if (!have_avx2())
+        return 0;
+    *out = one_1d_avx2(c, x, y, q, dim);
+    return 1;
+}
+
+int zt_query_one_2d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, zt_float2 *out)
+{
+    if (!have_avx2())
+        return 0;
+    *out = one_2d_avx2(c, x, y, q, dim);
     return 1;
 }
 
@@ -578,6 +719,20 @@ int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t d
     return 0;
 }
 
+int zt_query_one_1d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, float *out)
+{
+    (void)c, (void)x, (void)y, (void)q, (void)dim, (void)out;
+    return 0;
+}
+
+int zt_query_one_2d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, zt_float2 *out)
+{
+    (void)c, (void)x, (void)y, (void)q, (void)dim, (void)out;
+    return 0;
+}
+
 int zt_query_1d_simd(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,
                      const int64_t *q, const int32_t *dim, float *out)
 {
@@ -628,6 +783,27 @@ void zt_keys_dims(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
 {
     if (!zt_keys_dims_simd(c, x, y, dim0, out))
         zt_keys_dims_scalar(c, x, y, dim0, out);
+}
+
+float zt_query_one_1d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q, uint32_t dim)
+{
+    float v;
+    zt_pattern p;
+    if (zt_query_one_1d_simd(c, x, y, q, dim, &v))
+        return v;
+    p = zt_query_pattern(c, x, y, dim);
+    return zt_pattern_1d(&p, q);
+}
+
+zt_float2 zt_query_one_2d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                          uint32_t dim)
+{
+    zt_float2 v;
+    zt_pattern p;
+    if (zt_query_one_2d_simd(c, x, y, q, dim, &v))
+        return v;
+    p = zt_query_pattern(c, x, y, dim);
+    return zt_pattern_2d(&p, q);
 }
 
 void zt_query_1d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,

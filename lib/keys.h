@@ -6,8 +6,8 @@
  * sequential paths compute the same keys once per pixel and dimension.
  *
  *   words   w[0..7] = the seed's 64-bit hash, twice, split: two per domain
- *   a, b    = H(dim ^ w[2 domain]), H(dim ^ w[2 domain + 1])
- *             (a table for the first ZT_DIM_WORDS dimensions)
+ *   a, b    = dim * M_A ^ w[2 domain], dim * M_B ^ w[2 domain + 1]
+ *             (odd multipliers: distinct dimensions, distinct words)
  *   u       = H(X ^ a)        X: the pixel's x (blue noise: its tile's)
  *   v       = H(Y ^ b)        Y: the pixel's y (blue noise: its tile's)
  *   perm    = H(u ^ v)        low = perm ^ C_LOW
@@ -31,6 +31,20 @@
 enum { ZT_DOMAIN_1D = 0, ZT_DOMAIN_2D = 1, ZT_DOMAIN_1D_ARRAY = 2, ZT_DOMAIN_2D_ARRAY = 3 };
 
 #define ZT_KEY_C_LOW 0x9e3779b9u
+#define ZT_KEY_M_A 0x2c1b3c6du
+#define ZT_KEY_M_B 0x297a2d39u
+
+/* A dimension's two words in a domain whose seed words are w[0], w[1].
+ * (The hash that follows them is strong; they need only differ.) */
+static inline uint32_t zt_dim_word_a(const uint32_t *w, uint32_t dim)
+{
+    return dim * ZT_KEY_M_A ^ w[0];
+}
+
+static inline uint32_t zt_dim_word_b(const uint32_t *w, uint32_t dim)
+{
+    return dim * ZT_KEY_M_B ^ w[1];
+}
 
 /* The eight seed words. */
 static inline void zt_seed_words(uint64_t seed, uint32_t w[8])
@@ -82,7 +96,7 @@ static inline uint32_t zt_tile_morton(int32_t x, int32_t y, unsigned t)
 /* The tile side (log2) for a pattern whose pixel part has pixel_bits bits
  * (log2 of spp, or of spp * n for an array): as large as 32-bit indices
  * allow, at most 2^ZT_BLUE_MAX_SHIFT pixels. */
-#define ZT_BLUE_MAX_SHIFT 6u
+#define ZT_BLUE_MAX_SHIFT 4u
 static inline unsigned zt_blue_shift(unsigned pixel_bits)
 {
     unsigned room = (32u - pixel_bits) / 2u;
@@ -94,8 +108,6 @@ static inline unsigned zt_blue_shift(unsigned pixel_bits)
 /* How a sampler maps (pixel, dimension) of one domain to patterns. */
 typedef struct zt_query_config {
     uint32_t words[2];     /* the domain's two seed words */
-    const uint32_t *table; /* a, b of the first ZT_DIM_WORDS dimensions
-                              (2 d, 2 d + 1); NULL: none */
     int blue;              /* ZT_FLAG_BLUE_NOISE */
     unsigned blue_shift;   /* blue noise: log2 of the tile side */
     unsigned pixel_bits;   /* blue noise: log2 of the points per pixel */
@@ -103,18 +115,6 @@ typedef struct zt_query_config {
                               2 blue_shift + pixel_bits */
     int shuffle, scramble;
 } zt_query_config;
-
-enum { ZT_DIM_WORDS = 64 };
-
-/* table[2 d], table[2 d + 1] = a, b of dimension d < ZT_DIM_WORDS. */
-static inline void zt_dim_words(const uint32_t *words, uint32_t *table)
-{
-    uint32_t d;
-    for (d = 0; d < ZT_DIM_WORDS; ++d) {
-        table[2 * d] = zt_hash32(d ^ words[0]);
-        table[2 * d + 1] = zt_hash32(d ^ words[1]);
-    }
-}
 
 /* The pattern of dimension dim of pixel (x, y): with blue noise the keys
  * are the tile's and the pixel's Morton place in it is the base. */
@@ -130,10 +130,7 @@ static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, i
         if (c->blue_shift)
             p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
-    if (c->table && dim < ZT_DIM_WORDS)
-        p.k = zt_keys_from(c->table[2 * dim], c->table[2 * dim + 1], X, Y);
-    else
-        p.k = zt_keys_from(zt_hash32(dim ^ c->words[0]), zt_hash32(dim ^ c->words[1]), X, Y);
+    p.k = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), X, Y);
     p.bits = c->bits;
     p.shuffle = c->shuffle;
     p.scramble = c->scramble;
@@ -147,6 +144,16 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
                          zt_dims *out);
 int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
                       zt_dims *out);
+
+/* One query (kernel.c): point q of dimension dim of pixel (x, y). */
+float zt_query_one_1d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q, uint32_t dim);
+zt_float2 zt_query_one_2d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                          uint32_t dim);
+/* Its AVX2 form, for the tests (0 without AVX2). */
+int zt_query_one_1d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, float *out);
+int zt_query_one_2d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, zt_float2 *out);
 
 /* The stateless batch (kernel.c): out[e] = point q[e] of the pattern of
  * dimension dim[e] of pixel (x[e], y[e]), e < n; the arguments are the

@@ -52,7 +52,6 @@ typedef struct pixel_array {
 typedef struct pixel_data {
     zt_query_config cfg[2]; /* 1D, 2D dimensions */
     uint32_t words[8];      /* the seed's (keys.h) */
-    uint32_t table[4][2 * ZT_DIM_WORDS]; /* their dimension words, per domain */
     unsigned spp_bits;      /* log2(spp) */
     int32_t cap[2];
     pixel_array *arr[2];    /* 1D, 2D arrays, in request order */
@@ -67,7 +66,6 @@ static zt_query_config config_of(const zt_sampler *s, const pixel_data *p, int d
     zt_query_config c;
     c.words[0] = p->words[2 * domain];
     c.words[1] = p->words[2 * domain + 1];
-    c.table = p->table[domain];
     c.blue = (s->opt.flags & ZT_FLAG_BLUE_NOISE) != 0;
     c.pixel_bits = pixel_bits;
     c.blue_shift = c.blue ? zt_blue_shift(pixel_bits) : 0u;
@@ -81,10 +79,7 @@ static zt_query_config config_of(const zt_sampler *s, const pixel_data *p, int d
 
 static void configure(const zt_sampler *s, pixel_data *p, uint64_t seed)
 {
-    int d;
     zt_seed_words(seed, p->words);
-    for (d = 0; d < 4; ++d)
-        zt_dim_words(p->words + 2 * d, p->table[d]);
     p->cfg[0] = config_of(s, p, ZT_DOMAIN_1D, p->spp_bits, 0);
     p->cfg[1] = config_of(s, p, ZT_DOMAIN_2D, p->spp_bits, 0);
 }
@@ -195,8 +190,8 @@ static void pixel_start_pixel(zt_sampler *s)
 {
     pixel_data *p = (pixel_data *)s->data;
     int k, i;
-    memset(p->cache.tag1, 0, sizeof p->cache.tag1);
-    memset(p->cache.tag2, 0, sizeof p->cache.tag2);
+    memset(s->tag1, 0, sizeof s->tag1);
+    memset(s->tag2, 0, sizeof s->tag2);
     memset(p->cache.keyed1, 0, sizeof p->cache.keyed1);
     memset(p->cache.keyed2, 0, sizeof p->cache.keyed2);
     for (k = 0; k < 2; ++k)
@@ -258,14 +253,14 @@ static ZT_NOINLINE float pixel_get_1d(zt_sampler *s, int32_t dim)
         zt_fill_dims_1d(group_keys(s, 1, dim), i, v);
         for (d = 0; d < ZT_GROUP; ++d) {
             c->v1[g0 + d][0] = v[d];
-            c->tag1[g0 + d] = s->tag;
+            s->tag1[g0 + d] = s->tag;
         }
         return v[dim - (int32_t)g0];
     }
     pat = pattern_of(s, 1, dim);
     i -= s->slot; /* the block's first sample */
     zt_fill_1d(&pat, i, block_count(s, i), c->v1[dim]);
-    c->tag1[dim] = s->tag;
+    s->tag1[dim] = s->tag;
     return c->v1[dim][s->slot];
 }
 
@@ -286,7 +281,7 @@ static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
         for (d = 0; d < ZT_GROUP; ++d) {
             c->x2[g0 + d][0] = xs[d];
             c->y2[g0 + d][0] = ys[d];
-            c->tag2[g0 + d] = s->tag;
+            s->tag2[g0 + d] = s->tag;
         }
         v.x = xs[dim - (int32_t)g0];
         v.y = ys[dim - (int32_t)g0];
@@ -295,7 +290,7 @@ static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
     pat = pattern_of(s, 2, dim);
     i -= s->slot; /* the block's first sample */
     zt_fill_2d_split(&pat, i, block_count(s, i), c->x2[dim], c->y2[dim]);
-    c->tag2[dim] = s->tag;
+    s->tag2[dim] = s->tag;
     v.x = c->x2[dim][s->slot];
     v.y = c->y2[dim][s->slot];
     return v;
@@ -366,17 +361,13 @@ const zt_mode zt_mode_pixel = {
 float zt_pixel_value_1d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
                         int32_t dim)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    zt_pattern pat = zt_query_pattern(&p->cfg[0], x, y, (uint32_t)dim);
-    return zt_pattern_1d(&pat, index);
+    return zt_query_one_1d(&((const pixel_data *)s->data)->cfg[0], x, y, index, (uint32_t)dim);
 }
 
 zt_float2 zt_pixel_value_2d(const zt_sampler *s, int32_t x, int32_t y, uint32_t index,
                             int32_t dim)
 {
-    const pixel_data *p = (const pixel_data *)s->data;
-    zt_pattern pat = zt_query_pattern(&p->cfg[1], x, y, (uint32_t)dim);
-    return zt_pattern_2d(&pat, index);
+    return zt_query_one_2d(&((const pixel_data *)s->data)->cfg[1], x, y, index, (uint32_t)dim);
 }
 
 void zt_pixel_values_1d(const zt_sampler *s, size_t n, const int32_t *x, const int32_t *y,

@@ -20,18 +20,18 @@
  *    pass) a get that misses computes the eight dimensions of its group
  *    for this one sample (AVX2 lanes over dimensions), and the group's
  *    other dimensions hit.
- * Both land in the same arrays, told apart by the tag: a block tag is the
+ * Both land in the same arrays, told apart by the tag (the handle's tag1,
+ * tag2, beside the counters the get reads anyway): a block tag is the
  * block index + 1 (< 2^27), a sample's tag ZT_SAMPLE_TAG | index (and its
  * values sit in slot 0).  The cache never changes a value: it only holds
  * what the kernel gave.  Dimensions from ZT_CACHE_DIMS on are computed
  * one value per get. */
-enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32, ZT_GROUP = 8 };
+enum { ZT_BLOCK = 32, ZT_GROUP = 8 };
 #define ZT_SAMPLE_TAG 0x80000000u
 
 /* Flat arrays, so that a hit is a few loads off the handle's cache
- * pointer.  tag[d] says which block or sample v[d] holds (0: none). */
+ * pointer. */
 typedef struct zt_cache {
-    uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
     float v1[ZT_CACHE_DIMS][ZT_BLOCK];
     float x2[ZT_CACHE_DIMS][ZT_BLOCK], y2[ZT_CACHE_DIMS][ZT_BLOCK];
     /* the current pixel's keys, by groups of eight dimensions */

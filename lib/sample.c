@@ -58,7 +58,21 @@ static zt_status check_many(const zt_sampler *s, size_t n, const int32_t *x,
         return ZT_OK; /* the arrays may then be NULL */
     if (!x || !y || !index || !dim || !out)
         return ZT_ERR_INVALID_ARGUMENT;
-    for (i = 0; i < n; ++i) {
+    if (s->mode == &zt_mode_pixel) {
+        /* The common case, without a branch per query: spp is a power of
+         * two, so 0 <= index < spp exactly when no bit of index (as
+         * uint64_t: a negative one has the top bit) is at or above it;
+         * dim >= 0 when the OR of all of them is. */
+        uint64_t high = ~((uint64_t)s->opt.samples_per_pixel - 1u), bad = 0;
+        int32_t dims = 0;
+        for (i = 0; i < n; ++i) {
+            bad |= (uint64_t)index[i] & high;
+            dims |= dim[i];
+        }
+        if (bad == 0 && dims >= 0)
+            return ZT_OK;
+    }
+    for (i = 0; i < n; ++i) { /* find the first failing query's status */
         zt_status st = check_query(s, index[i], dim[i]);
         if (st != ZT_OK)
             return st;

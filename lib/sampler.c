@@ -8,14 +8,13 @@
 #include "internal.h"
 #include "pixel.h"
 
-/* The per-sample calls (gets, zt_start_next_sample) check only for NULL:
- * like libarchive, the handle's magic is checked on every entry but the
- * hot ones, where a load and a branch are a noticeable part of a
- * 27-instruction cache hit. */
-static int valid_hot(const zt_sampler *s)
-{
-    return s != NULL;
-}
+/* The per-sample calls (gets, zt_start_next_sample) check the handle's
+ * magic too: one compare on the cache line the hit reads anyway. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ZT_LIKELY(c) __builtin_expect(!!(c), 1)
+#else
+#define ZT_LIKELY(c) (c)
+#endif
 
 /* Record and return a call's status. */
 static zt_status done(zt_sampler *s, zt_status st)
@@ -30,7 +29,7 @@ static void set_index(zt_sampler *s, int64_t index)
 {
     s->index = index;
     s->ready = index < s->opt.samples_per_pixel;
-    s->tag = s->ready ? zt_pixel_tag(index, s->sequential) : 0u;
+    s->tag = s->ready ? zt_pixel_tag(index, s->sequential) : ZT_TAG_NONE;
     s->slot = s->ready ? zt_pixel_slot(index, s->sequential) : 0u;
 }
 
@@ -58,6 +57,7 @@ zt_status zt_sampler_create(const zt_options *opt, zt_sampler **out)
     if (!s)
         return ZT_ERR_OUT_OF_MEMORY;
     s->magic = ZT_SAMPLER_MAGIC;
+    s->tag = ZT_TAG_NONE; /* no get before zt_start_pixel (tags are 0) */
     s->opt = o;
     s->mode = o.mode == ZT_MODE_PBRT3 ? &zt_mode_pbrt3 : &zt_mode_pixel;
     st = s->mode->create(s);
@@ -91,6 +91,9 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
     *c = *s;
     c->data = NULL;
     c->cache = NULL;
+    /* the clone's cache starts empty (its seed differs) */
+    memset(c->tag1, 0, sizeof c->tag1);
+    memset(c->tag2, 0, sizeof c->tag2);
     c->array_size[0] = c->array_size[1] = NULL;
     for (k = 0; k < 2; ++k) {
         size_t bytes = (size_t)(s->n_arrays[k] ? s->n_arrays[k] : 1) * sizeof(int32_t);
@@ -211,7 +214,7 @@ static void reset_sample(zt_sampler *s)
 
 int zt_start_next_sample(zt_sampler *s)
 {
-    if (!valid_hot(s))
+    if (!zt_valid(s))
         return 0;
     if (!s->started) {
         done(s, ZT_ERR_BAD_STATE);
@@ -223,7 +226,7 @@ int zt_start_next_sample(zt_sampler *s)
      * zt_sample_number equals its CurrentSampleNumber); saturating. */
     if (s->index < INT64_MAX)
         set_index(s, s->index + 1);
-    done(s, ZT_OK);
+    s->last_error = ZT_OK;
     return s->ready;
 }
 
@@ -266,34 +269,56 @@ static int32_t next_dim(zt_sampler *s, int k)
     return d;
 }
 
+/* A get that the cache cannot serve: checks, the counter, the mode. */
+static float get_1d_slow(zt_sampler *s)
+{
+    if (!in_sample(s))
+        return 0.0f;
+    return s->mode->get_1d(s, next_dim(s, 0));
+}
+
+static zt_float2 get_2d_slow(zt_sampler *s)
+{
+    zt_float2 zero = {0.0f, 0.0f};
+    if (!in_sample(s))
+        return zero;
+    return s->mode->get_2d(s, next_dim(s, 1));
+}
+
+/* A hit: dimension d < ZT_CACHE_DIMS whose tag is the current sample's
+ * (never so when the gets may not run: s->tag is then ZT_TAG_NONE, and in
+ * PBRT3 mode, whose tags stay 0). */
 float zt_get_1d(zt_sampler *s)
 {
-    const zt_cache *c;
-    int32_t d;
-    if (!valid_hot(s) || !in_sample(s))
+    uint32_t d;
+    if (!zt_valid(s))
         return 0.0f;
-    d = next_dim(s, 0);
-    c = s->cache;
-    if (c && d < ZT_CACHE_DIMS && c->tag1[d] == s->tag)
-        return c->v1[d][s->slot]; /* PIXEL: a block computed before */
-    return s->mode->get_1d(s, d);
+    d = (uint32_t)s->dim[0];
+    if (ZT_LIKELY(d < ZT_CACHE_DIMS && s->tag1[d] == s->tag)) {
+        s->dim[0] = (int32_t)d + 1;
+        s->last_error = ZT_OK;
+        return s->cache->v1[d][s->slot];
+    }
+    return get_1d_slow(s);
 }
 
 zt_float2 zt_get_2d(zt_sampler *s)
 {
-    zt_float2 zero = {0.0f, 0.0f}, v;
-    const zt_cache *c;
-    int32_t d;
-    if (!valid_hot(s) || !in_sample(s))
+    uint32_t d;
+    if (!zt_valid(s)) {
+        zt_float2 zero = {0.0f, 0.0f};
         return zero;
-    d = next_dim(s, 1);
-    c = s->cache;
-    if (c && d < ZT_CACHE_DIMS && c->tag2[d] == s->tag) {
-        v.x = c->x2[d][s->slot]; /* PIXEL: a block computed before */
-        v.y = c->y2[d][s->slot];
+    }
+    d = (uint32_t)s->dim[1];
+    if (ZT_LIKELY(d < ZT_CACHE_DIMS && s->tag2[d] == s->tag)) {
+        zt_float2 v;
+        s->dim[1] = (int32_t)d + 1;
+        s->last_error = ZT_OK;
+        v.x = s->cache->x2[d][s->slot];
+        v.y = s->cache->y2[d][s->slot];
         return v;
     }
-    return s->mode->get_2d(s, d);
+    return get_2d_slow(s);
 }
 
 static const void *get_array(zt_sampler *s, int kind, int32_t n)

@@ -118,8 +118,6 @@ static void test_low3_tables(void)
 }
 
 /* Eight dimensions of one sample, and the keys of eight dimensions. */
-static uint32_t table[2 * ZT_DIM_WORDS];
-
 static void test_dims_and_keys(void)
 {
     int trial, bad = 0, badk = 0, have = 0;
@@ -131,8 +129,6 @@ static void test_dims_and_keys(void)
         uint32_t q, spp_bits = next32() % 20u;
         c.words[0] = next32();
         c.words[1] = next32();
-        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
-        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -180,8 +176,6 @@ static void test_queries(void)
         unsigned spp_bits = next32() % 32u;
         c.words[0] = next32();
         c.words[1] = next32();
-        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
-        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -202,10 +196,17 @@ static void test_queries(void)
             bad |= n && memcmp(f, g, n * sizeof f[0]) != 0;
         zt_query_2d(&c, n, x, y, q, dim, b);
         bad |= n && memcmp(a, b, n * sizeof a[0]) != 0;
-        for (e = 0; e < n; ++e) { /* and the query equals its pattern */
+        for (e = 0; e < n; ++e) { /* and the query equals its pattern, one by one */
             zt_pattern p = zt_query_pattern(&c, x[e], y[e], (uint32_t)dim[e]);
-            zt_float2 v = zt_pattern_2d(&p, (uint32_t)q[e]);
+            zt_float2 v = zt_pattern_2d(&p, (uint32_t)q[e]), w;
+            float u;
             bad |= memcmp(&v, &a[e], sizeof v) != 0;
+            if (zt_query_one_2d_simd(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e], &w))
+                bad |= memcmp(&v, &w, sizeof v) != 0;
+            if (zt_query_one_1d_simd(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e], &u))
+                bad |= memcmp(&u, &f[e], sizeof u) != 0;
+            w = zt_query_one_2d(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e]);
+            bad |= memcmp(&v, &w, sizeof v) != 0;
         }
     }
     CHECK(!bad, "the query batches equal the scalar definition");
