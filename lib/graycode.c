@@ -60,11 +60,10 @@ static inline __m128 pbrt_float_x4(__m128i v)
  * 0, 1, 0 for every b), and the next block starts at P^C1^C[ctz(4b+4)].
  * So four points cost two XORs of constant vectors and one ctz. */
 #define ZT_GRAY_BLOCKS 1
-static uint32_t gray_vdc_x4(uint32_t n, uint32_t *v, float *out)
+static uint32_t gray_vdc_x4(uint32_t i, uint32_t n, uint32_t *v, float *out)
 {
     const __m128i off = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
-    uint32_t i;
-    for (i = 0; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
+    for (; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
         __m128i p = _mm_xor_si128(_mm_set1_epi32((int)*v), off);
         _mm_storeu_ps(out + i, pbrt_float_x4(p));
         *v ^= 0x40000000u ^ (0x80000000u >> zt_ctz32(i + 4u));
@@ -72,13 +71,13 @@ static uint32_t gray_vdc_x4(uint32_t n, uint32_t *v, float *out)
     return i;
 }
 
-static uint32_t gray_sobol_x4(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *out)
+static uint32_t gray_sobol_x4(uint32_t i, uint32_t n, uint32_t *x, uint32_t *y,
+                              zt_float2 *out)
 {
     /* y columns 0 and 1 are 0x80000000 and 0xc0000000 */
     const __m128i ox = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
     const __m128i oy = _mm_setr_epi32(0, (int)0x80000000u, 0x40000000, (int)0xc0000000u);
-    uint32_t i;
-    for (i = 0; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
+    for (; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
         unsigned c = zt_ctz32(i + 4u);
         __m128 fx = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*x), ox));
         __m128 fy = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*y), oy));
@@ -89,13 +88,69 @@ static uint32_t gray_sobol_x4(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *o
     }
     return i;
 }
+
+/* The same on aligned blocks of sixteen: the points of the block at 16b
+ * are P ^ off[t], t < 16, where off[t] is the XOR of the columns 0..3
+ * that the Gray code of t selects (so the same for every block), and the
+ * next block starts at P ^ off[15] ^ C[ctz(16b + 16)].  Sixteen points
+ * cost one broadcast, four XORs of constant vectors and one ctz per
+ * coordinate; the conversions are all that is left. */
+#define ZT_OFF16_X 0, (int)0x80000000u, (int)0xc0000000u, 0x40000000, \
+                   0x60000000, (int)0xe0000000u, (int)0xa0000000u, 0x20000000, \
+                   0x30000000, (int)0xb0000000u, (int)0xf0000000u, 0x70000000, \
+                   0x50000000, (int)0xd0000000u, (int)0x90000000u, 0x10000000
+#define ZT_OFF16_Y 0, (int)0x80000000u, 0x40000000, (int)0xc0000000u, \
+                   0x60000000, (int)0xe0000000u, 0x20000000, (int)0xa0000000u, \
+                   0x50000000, (int)0xd0000000u, 0x10000000, (int)0x90000000u, \
+                   0x30000000, (int)0xb0000000u, 0x70000000, (int)0xf0000000u
+static const int32_t zt_off16_x[16] = {ZT_OFF16_X};
+static const int32_t zt_off16_y[16] = {ZT_OFF16_Y};
+
+static uint32_t gray_vdc_x16(uint32_t n, uint32_t *v, float *out)
+{
+    const __m128i o0 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 0));
+    const __m128i o1 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 4));
+    const __m128i o2 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 8));
+    const __m128i o3 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 12));
+    uint32_t i;
+    for (i = 0; n - i >= 16; i += 16) { /* not i + 16 <= n: it wraps near 2^32 */
+        __m128i p = _mm_set1_epi32((int)*v);
+        _mm_storeu_ps(out + i, pbrt_float_x4(_mm_xor_si128(p, o0)));
+        _mm_storeu_ps(out + i + 4, pbrt_float_x4(_mm_xor_si128(p, o1)));
+        _mm_storeu_ps(out + i + 8, pbrt_float_x4(_mm_xor_si128(p, o2)));
+        _mm_storeu_ps(out + i + 12, pbrt_float_x4(_mm_xor_si128(p, o3)));
+        *v ^= 0x10000000u ^ (0x80000000u >> zt_ctz32(i + 16u));
+    }
+    return i;
+}
+
+static uint32_t gray_sobol_x16(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *out)
+{
+    uint32_t i, k;
+    for (i = 0; n - i >= 16; i += 16) { /* not i + 16 <= n: it wraps near 2^32 */
+        unsigned c = zt_ctz32(i + 16u);
+        __m128i px = _mm_set1_epi32((int)*x), py = _mm_set1_epi32((int)*y);
+        for (k = 0; k < 16; k += 4) {
+            __m128 fx = pbrt_float_x4(_mm_xor_si128(
+                px, _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + k))));
+            __m128 fy = pbrt_float_x4(_mm_xor_si128(
+                py, _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_y + k))));
+            _mm_storeu_ps(&out[i + k].x, _mm_unpacklo_ps(fx, fy));     /* x0 y0 x1 y1 */
+            _mm_storeu_ps(&out[i + k + 2].x, _mm_unpackhi_ps(fx, fy)); /* x2 y2 x3 y3 */
+        }
+        *x ^= 0x10000000u ^ (0x80000000u >> c);
+        *y ^= 0xf0000000u ^ zt_sobol_matrix1[c];
+    }
+    return i;
+}
 #endif
 
 void zt_gray_vdc_float(uint32_t n, uint32_t scramble, float *out)
 {
     uint32_t v = scramble, i = 0;
 #ifdef ZT_GRAY_BLOCKS
-    i = gray_vdc_x4(n, &v, out);
+    i = gray_vdc_x16(n, &v, out);
+    i = gray_vdc_x4(i, n, &v, out);
 #endif
     for (; i < n; ++i) {
         out[i] = zt_float_pbrt(v);
@@ -107,7 +162,8 @@ void zt_gray_sobol_float(uint32_t n, uint32_t sx, uint32_t sy, zt_float2 *out)
 {
     uint32_t x = sx, y = sy, i = 0;
 #ifdef ZT_GRAY_BLOCKS
-    i = gray_sobol_x4(n, &x, &y, out);
+    i = gray_sobol_x16(n, &x, &y, out);
+    i = gray_sobol_x4(i, n, &x, &y, out);
 #endif
     for (; i < n; ++i) {
         unsigned c = zt_ctz32(i + 1u);

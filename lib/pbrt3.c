@@ -16,7 +16,8 @@
 #include "stream.h"
 
 typedef struct pbrt3_data {
-    zt_stream rng;
+    zt_pcg32 rng;
+    zt_jump skip;    /* spp steps of rng: the draws of spp one-element shuffles */
     int32_t dims;    /* D = sampled_dimensions */
     uint32_t spp;    /* <= 2^31 */
     float *s1d;      /* D * spp */
@@ -29,70 +30,190 @@ typedef struct pbrt3_data {
 } pbrt3_data;
 
 /* The table covers bounds up to 2^16 (512 KiB at most); larger bounds,
- * whose shuffles are bound by memory traffic anyway, compute theirs. */
+ * whose shuffles are bound by memory traffic anyway, divide. */
 #define ZT_MAGIC_TABLE_MAX ((uint32_t)1 << 16)
-
-static inline uint64_t magic_of(const pbrt3_data *p, uint32_t b)
-{
-    return b < p->n_magic ? p->magic[b] : zt_fastmod_magic(b);
-}
 
 /* --------------------------------------------------------------- shuffle */
 
-/* pbrt-v3's Shuffle(samp, count, k): for i < count, other = i +
+/* pbrt-v3's Shuffle(samp, count, k, rng): for i < count, other = i +
  * UniformUInt32(count - i), swap the k-element blocks at i and other.  It
- * always spends count bounded draws; with no_shuffle the draws are kept
- * and the swaps skipped. */
-#define ZT_DEFINE_SHUFFLE(name, T)                                         \
-    static void name(pbrt3_data *p, T *samp, uint32_t count, uint32_t k,   \
-                     int swap)                                             \
-    {                                                                      \
-        uint32_t i, j;                                                     \
-        for (i = 0; i < count; ++i) {                                      \
-            uint32_t b = count - i;                                        \
-            uint32_t other = i + zt_stream_bounded(&p->rng, b, magic_of(p, b)); \
-            if (swap && other != i) {                                      \
-                T *a = samp + (size_t)k * i, *c = samp + (size_t)k * other; \
-                for (j = 0; j < k; ++j) {                                  \
-                    T t = a[j];                                            \
-                    a[j] = c[j];                                           \
-                    c[j] = t;                                              \
-                }                                                          \
-            }                                                              \
-        }                                                                  \
+ * always spends count bounded draws.  The loops below hold the state in a
+ * local (*state is read once and written once); the last draw, of bound
+ * 1, is never rejected and gives 0, so it is a bare step.  A draw of bound
+ * b >= n_magic divides; those come first (the bounds fall from count). */
+
+/* The draws of Shuffle(samp, count, k) without the swaps (and the whole
+ * shuffle of zero-element blocks). */
+static void draws_only(const pbrt3_data *p, uint64_t *state, uint32_t count)
+{
+    const uint64_t inc = p->rng.inc, *magic = p->magic;
+    uint64_t s = *state;
+    uint32_t b;
+    for (b = count; b >= p->n_magic && b > 1u; --b)
+        (void)zt_draw_bounded_div(&s, inc, b);
+    for (; b > 1u; --b)
+        (void)zt_draw_bounded(&s, inc, b, magic[b]);
+    if (count)
+        (void)zt_draw(&s, inc);
+    *state = s;
+}
+
+/* Shuffle(samp, count, 1) on elements of type T (a zt_float2 moves as one
+ * 8-byte value), on the local state s; inc, magic and n_magic are locals
+ * too (a macro, not a function: the state must stay in a register).  p_
+ * walks the positions i, q_ is other. */
+#define ZT_SHUFFLE_LOOP(T, samp, count)                                     \
+    do {                                                                    \
+        T *p_ = (samp), *q_, t_;                                            \
+        uint32_t b_ = (count);                                              \
+        for (; b_ >= n_magic && b_ > 1u; --b_, ++p_) {                      \
+            q_ = p_ + zt_draw_bounded_div(&s, inc, b_);                     \
+            t_ = *p_;                                                       \
+            *p_ = *q_;                                                      \
+            *q_ = t_;                                                       \
+        }                                                                   \
+        for (; b_ > 1u; --b_, ++p_) {                                       \
+            q_ = p_ + zt_draw_bounded(&s, inc, b_, magic[b_]);              \
+            t_ = *p_;                                                       \
+            *p_ = *q_;                                                      \
+            *q_ = t_;                                                       \
+        }                                                                   \
+        if (count)                                                          \
+            (void)zt_draw(&s, inc);                                         \
+    } while (0)
+
+/* name: one shuffle; name##_each: the inner shuffles of an array,
+ * Shuffle(samp + k * n, n, 1) for each k < spp.  For n = 2 these are a
+ * draw of bound 2 (a power of two: never rejected, r % 2 = r & 1) and one
+ * of bound 1 per sample. */
+#define ZT_DEFINE_SHUFFLE(name, T)                                          \
+    static void name(const pbrt3_data *p, uint64_t *state, T *a,            \
+                     uint32_t count)                                        \
+    {                                                                       \
+        const uint64_t inc = p->rng.inc, *magic = p->magic;                 \
+        const uint32_t n_magic = p->n_magic;                                \
+        uint64_t s = *state;                                                \
+        ZT_SHUFFLE_LOOP(T, a, count);                                       \
+        *state = s;                                                         \
+    }                                                                       \
+    static void name##_each(const pbrt3_data *p, uint64_t *state, T *a,     \
+                            uint32_t n)                                     \
+    {                                                                       \
+        const uint64_t inc = p->rng.inc, *magic = p->magic;                 \
+        const uint32_t n_magic = p->n_magic;                                \
+        uint64_t s = *state;                                                \
+        T *end = a + (size_t)p->spp * n;                                    \
+        if (n == 2) {                                                       \
+            for (; a != end; a += 2) {                                      \
+                if (zt_draw(&s, inc) & 1u) {                                \
+                    T t = a[0];                                             \
+                    a[0] = a[1];                                            \
+                    a[1] = t;                                               \
+                }                                                           \
+                (void)zt_draw(&s, inc);                                     \
+            }                                                               \
+        } else {                                                            \
+            for (; a != end; a += n)                                        \
+                ZT_SHUFFLE_LOOP(T, a, n);                                   \
+        }                                                                   \
+        *state = s;                                                         \
     }
 ZT_DEFINE_SHUFFLE(shuffle_1d, float)
 ZT_DEFINE_SHUFFLE(shuffle_2d, zt_float2)
 
+/* Shuffle(samp, spp, n), the outer shuffle of an array: blocks of n
+ * elements, `bytes` bytes each (8 for a 1D array of 2, else a multiple of
+ * 16), move as 8- or 16-byte words; a block of 16 bytes is one word. */
+typedef struct zt_word16 {
+    uint64_t w[2];
+} zt_word16;
+
+static void swap_words(zt_word16 *x, zt_word16 *y, size_t words)
+{
+    size_t k;
+    for (k = 0; k < words; ++k) {
+        zt_word16 t = x[k];
+        x[k] = y[k];
+        y[k] = t;
+    }
+}
+
+static void shuffle_blocks(const pbrt3_data *p, uint64_t *state, void *samp,
+                           size_t bytes)
+{
+    const uint64_t inc = p->rng.inc, *magic = p->magic;
+    const uint32_t n_magic = p->n_magic;
+    uint64_t s = *state;
+    if (bytes == 8) {
+        ZT_SHUFFLE_LOOP(uint64_t, (uint64_t *)samp, p->spp);
+    } else if (bytes == 16) {
+        ZT_SHUFFLE_LOOP(zt_word16, (zt_word16 *)samp, p->spp);
+    } else {
+        zt_word16 *a = (zt_word16 *)samp;
+        size_t words = bytes / 16;
+        uint32_t b, i = 0;
+        for (b = p->spp; b > 1u; --b, ++i) {
+            uint32_t j = i + (b >= n_magic ? zt_draw_bounded_div(&s, inc, b)
+                                           : zt_draw_bounded(&s, inc, b, magic[b]));
+            if (j != i)
+                swap_words(a + (size_t)i * words, a + (size_t)j * words, words);
+        }
+        (void)zt_draw(&s, inc);
+    }
+    *state = s;
+}
+
 /* ----------------------------------------------------- VanDerCorput/Sobol2D */
 
-static void van_der_corput(pbrt3_data *p, uint32_t n, float *out, int swap)
+static void van_der_corput(const pbrt3_data *p, uint64_t *s, uint32_t n,
+                           float *out, int swap)
 {
-    uint32_t scramble = zt_stream_next(&p->rng), i;
+    uint32_t scramble = zt_draw(s, p->rng.inc);
     zt_gray_vdc_float(n * p->spp, scramble, out);
     if (n == 1) {
         /* Shuffle(out + i, 1, 1) is one draw of bound 1 (never rejected,
-         * result 0): spp draws to skip, nothing to move. */
-        zt_stream_skip(&p->rng, p->spp);
+         * result 0): spp draws to jump over, nothing to move. */
+        *s = zt_jump_apply(p->skip, *s);
+        if (swap)
+            shuffle_1d(p, s, out, p->spp);
+        else
+            draws_only(p, s, p->spp);
+    } else if (n == 0) {
+        draws_only(p, s, p->spp);
+    } else if (swap) {
+        shuffle_1d_each(p, s, out, n);
+        shuffle_blocks(p, s, out, (size_t)n * sizeof *out);
     } else {
+        uint32_t i;
         for (i = 0; i < p->spp; ++i)
-            shuffle_1d(p, out + (size_t)i * n, n, 1, swap);
+            draws_only(p, s, n);
+        draws_only(p, s, p->spp);
     }
-    shuffle_1d(p, out, p->spp, n, swap);
 }
 
-static void sobol_2d(pbrt3_data *p, uint32_t n, zt_float2 *out, int swap)
+static void sobol_2d(const pbrt3_data *p, uint64_t *s, uint32_t n,
+                     zt_float2 *out, int swap)
 {
-    uint32_t sx = zt_stream_next(&p->rng);
-    uint32_t sy = zt_stream_next(&p->rng), i;
+    uint32_t sx = zt_draw(s, p->rng.inc);
+    uint32_t sy = zt_draw(s, p->rng.inc);
     zt_gray_sobol_float(n * p->spp, sx, sy, out);
     if (n == 1) {
-        zt_stream_skip(&p->rng, p->spp);
+        *s = zt_jump_apply(p->skip, *s);
+        if (swap)
+            shuffle_2d(p, s, out, p->spp);
+        else
+            draws_only(p, s, p->spp);
+    } else if (n == 0) {
+        draws_only(p, s, p->spp);
+    } else if (swap) {
+        shuffle_2d_each(p, s, out, n);
+        shuffle_blocks(p, s, out, (size_t)n * sizeof *out);
     } else {
+        uint32_t i;
         for (i = 0; i < p->spp; ++i)
-            shuffle_2d(p, out + (size_t)i * n, n, 1, swap);
+            draws_only(p, s, n);
+        draws_only(p, s, p->spp);
     }
-    shuffle_2d(p, out, p->spp, n, swap);
 }
 
 /* ------------------------------------------------------------ the mode */
@@ -141,7 +262,6 @@ static zt_status pbrt3_create(zt_sampler *s)
 {
     pbrt3_data *p;
     size_t count, b1, b2;
-    zt_pcg32 rng;
     zt_status st;
 
     p = (pbrt3_data *)calloc(1, sizeof *p);
@@ -149,8 +269,8 @@ static zt_status pbrt3_create(zt_sampler *s)
         return ZT_ERR_OUT_OF_MEMORY;
     p->dims = s->opt.sampled_dimensions;
     p->spp = (uint32_t)s->opt.samples_per_pixel;
-    zt_pcg32_default(&rng);
-    zt_stream_reset(&p->rng, &rng);
+    zt_pcg32_default(&p->rng);
+    p->skip = zt_jump_of(p->rng.inc, p->spp);
     if (!zt_mul_size((size_t)p->dims, p->spp, &count) ||
         !zt_mul_size(count, sizeof(float), &b1) ||
         !zt_mul_size(count, sizeof(zt_float2), &b2)) {
@@ -239,7 +359,8 @@ static zt_status pbrt3_clone(const zt_sampler *src, zt_sampler *dst,
     rng.state = 0;
     rng.inc = 0;
     zt_pcg32_set_sequence(&rng, (uint64_t)(int64_t)(int32_t)(uint32_t)seed);
-    zt_stream_reset(&q->rng, &rng);
+    q->rng = rng;
+    q->skip = zt_jump_of(rng.inc, q->spp);
     dst->data = q;
     return ZT_OK;
 }
@@ -285,15 +406,17 @@ static void pbrt3_start_pixel(zt_sampler *s)
 {
     pbrt3_data *p = (pbrt3_data *)s->data;
     int swap = !(s->opt.flags & ZT_FLAG_NO_SHUFFLE);
+    uint64_t st = p->rng.state;
     int32_t i;
     for (i = 0; i < p->dims; ++i)
-        van_der_corput(p, 1, p->s1d + (size_t)i * p->spp, swap);
+        van_der_corput(p, &st, 1, p->s1d + (size_t)i * p->spp, swap);
     for (i = 0; i < p->dims; ++i)
-        sobol_2d(p, 1, p->s2d + (size_t)i * p->spp, swap);
+        sobol_2d(p, &st, 1, p->s2d + (size_t)i * p->spp, swap);
     for (i = 0; i < s->n_arrays[0]; ++i)
-        van_der_corput(p, (uint32_t)s->array_size[0][i], p->a1d[i], swap);
+        van_der_corput(p, &st, (uint32_t)s->array_size[0][i], p->a1d[i], swap);
     for (i = 0; i < s->n_arrays[1]; ++i)
-        sobol_2d(p, (uint32_t)s->array_size[1][i], p->a2d[i], swap);
+        sobol_2d(p, &st, (uint32_t)s->array_size[1][i], p->a2d[i], swap);
+    p->rng.state = st;
 }
 
 static float pbrt3_get_1d(zt_sampler *s, int32_t dim)
@@ -301,7 +424,7 @@ static float pbrt3_get_1d(zt_sampler *s, int32_t dim)
     pbrt3_data *p = (pbrt3_data *)s->data;
     if (dim < p->dims)
         return p->s1d[(size_t)dim * p->spp + (size_t)s->index];
-    return zt_stream_float(&p->rng);
+    return zt_pcg32_float(&p->rng);
 }
 
 static zt_float2 pbrt3_get_2d(zt_sampler *s, int32_t dim)
@@ -313,11 +436,11 @@ static zt_float2 pbrt3_get_2d(zt_sampler *s, int32_t dim)
     /* Point2f(rng.UniformFloat(), rng.UniformFloat()): GCC evaluates the
      * arguments right to left (y first), clang left to right. */
     if (s->opt.flags & ZT_FLAG_FALLBACK_X_FIRST) {
-        v.x = zt_stream_float(&p->rng);
-        v.y = zt_stream_float(&p->rng);
+        v.x = zt_pcg32_float(&p->rng);
+        v.y = zt_pcg32_float(&p->rng);
     } else {
-        v.y = zt_stream_float(&p->rng);
-        v.x = zt_stream_float(&p->rng);
+        v.y = zt_pcg32_float(&p->rng);
+        v.x = zt_pcg32_float(&p->rng);
     }
     return v;
 }

@@ -45,10 +45,4 @@ static inline float zt_pcg32_float(zt_pcg32 *r)
 /* pbrt-v3's SetSequence(seq): two draws. */
 void zt_pcg32_set_sequence(zt_pcg32 *r, uint64_t seq);
 
-/* Write the next n outputs to out and advance r by n, the same stream as n
- * calls of zt_pcg32_next but computed in independent lanes (an LCG jumps
- * ahead: state_{k+L} = A_L state_k + C_L), which breaks the serial
- * multiply-add chain. */
-void zt_pcg32_fill(zt_pcg32 *r, uint32_t *out, size_t n);
-
 #endif

@@ -1,6 +1,8 @@
-/* stream.h - pbrt-v3's RNG as a buffered stream, with pbrt's bounded draw
- * made fast by precomputed reciprocals.  The draws are the very same as
- * pbrt-v3's, in the same order; only how they are computed differs. */
+/* stream.h - pbrt-v3's RNG draws as PBRT3 mode's loops make them: the
+ * generator's state in a local variable (a register) for the length of a
+ * loop, the bounded draw without division, and jumps over draws whose
+ * value is known.  The draws are the very same as pbrt-v3's, in the same
+ * order; only how they are computed differs. */
 #ifndef ZT_STREAM_H
 #define ZT_STREAM_H
 
@@ -8,42 +10,14 @@
 
 #include "pcg32.h"
 
-enum { ZT_STREAM_BUF = 512 };
-
-/* Draws [next .. ) of the generator: buf[pos .. len) are the next draws,
- * then rng continues the stream. */
-typedef struct zt_stream {
-    zt_pcg32 rng;
-    uint32_t pos, len;
-    uint32_t buf[ZT_STREAM_BUF];
-} zt_stream;
-
-static inline void zt_stream_reset(zt_stream *s, const zt_pcg32 *rng)
+/* One draw: the output of *s, which steps once (inc is the stream's
+ * increment).  Called on a local copy of the state, it stays in a
+ * register. */
+static inline uint32_t zt_draw(uint64_t *s, uint64_t inc)
 {
-    s->rng = *rng;
-    s->pos = s->len = 0;
-}
-
-void zt_stream_refill(zt_stream *s);
-
-static inline uint32_t zt_stream_next(zt_stream *s)
-{
-    if (s->pos == s->len)
-        zt_stream_refill(s);
-    return s->buf[s->pos++];
-}
-
-/* Skip k draws (jumping the LCG when k passes the buffer). */
-void zt_stream_skip(zt_stream *s, uint64_t k);
-
-/* The generator positioned at the stream's next draw (the tests use it
- * to check zt_stream_skip against serial draws). */
-zt_pcg32 zt_stream_position(const zt_stream *s);
-
-static inline float zt_stream_float(zt_stream *s)
-{
-    float f = (float)zt_stream_next(s) * 0x1p-32f;
-    return f < 0x1.fffffep-1f ? f : 0x1.fffffep-1f;
+    uint64_t old = *s;
+    *s = old * ZT_PCG32_MULT + inc;
+    return zt_pcg32_output(old);
 }
 
 /* ------------------------------------------------ bounded draws, fast */
@@ -60,11 +34,24 @@ static inline uint64_t zt_fastmod_magic(uint32_t b)
 
 static inline uint32_t zt_mulhi64_32(uint64_t lo, uint32_t b)
 {
-    /* (lo * b) >> 64 for a 64-bit lo and a 32-bit b, in two 32x32 halves:
-     * portable, and as fast as a 128-bit multiply where that exists. */
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+    /* One mulq.  (Written as (unsigned __int128)lo * b, GCC 12 turns the
+     * falling bound of a shuffle loop into a 128-bit induction variable:
+     * three more instructions per draw.) */
+    uint64_t hi, low;
+    __asm__("mulq %3" : "=a"(low), "=d"(hi) : "0"(lo), "rm"((uint64_t)b) : "cc");
+    (void)low;
+    return (uint32_t)hi;
+#elif defined(__SIZEOF_INT128__)
+    /* One 64x64 -> 128 multiply. */
+    __extension__ typedef unsigned __int128 zt_u128;
+    return (uint32_t)(((zt_u128)lo * b) >> 64);
+#else
+    /* (lo * b) >> 64 in two 32x32 halves. */
     uint64_t p0 = (lo & 0xffffffffu) * b;
     uint64_t p1 = (lo >> 32) * b;
     return (uint32_t)((p1 + (p0 >> 32)) >> 32);
+#endif
 }
 
 static inline uint32_t zt_fastmod(uint32_t a, uint64_t magic, uint32_t b)
@@ -75,17 +62,46 @@ static inline uint32_t zt_fastmod(uint32_t a, uint64_t magic, uint32_t b)
 /* pbrt-v3's UniformUInt32(b): threshold = 2^32 mod b; draw r until
  * r >= threshold; return r % b.  threshold < b, so r >= b passes without
  * computing it: the rejection test costs one compare in all but a
- * b / 2^32 fraction of draws. */
-static inline uint32_t zt_stream_bounded(zt_stream *s, uint32_t b,
-                                         uint64_t magic)
+ * b / 2^32 fraction of draws.  magic = zt_fastmod_magic(b). */
+static inline uint32_t zt_draw_bounded(uint64_t *s, uint64_t inc, uint32_t b,
+                                       uint64_t magic)
 {
-    uint32_t r = zt_stream_next(s);
+    uint32_t r = zt_draw(s, inc);
     if (r < b) {
         uint32_t threshold = zt_fastmod(0u - b, magic, b);
         while (r < threshold)
-            r = zt_stream_next(s);
+            r = zt_draw(s, inc);
     }
     return zt_fastmod(r, magic, b);
+}
+
+/* The same for bounds without a precomputed magic: the remainder by
+ * division (one per draw, and one more on the rare r < b). */
+static inline uint32_t zt_draw_bounded_div(uint64_t *s, uint64_t inc, uint32_t b)
+{
+    uint32_t r = zt_draw(s, inc);
+    if (r < b) {
+        uint32_t threshold = (0u - b) % b;
+        while (r < threshold)
+            r = zt_draw(s, inc);
+    }
+    return r % b;
+}
+
+/* ------------------------------------------------------------- jumps */
+
+/* k steps of the LCG as one affine map: s -> mult * s + plus. */
+typedef struct zt_jump {
+    uint64_t mult, plus;
+} zt_jump;
+
+/* The map of k steps for increment inc, in O(log k) (Brown, "Random
+ * number generation with arbitrary strides", 1994). */
+zt_jump zt_jump_of(uint64_t inc, uint64_t k);
+
+static inline uint64_t zt_jump_apply(zt_jump j, uint64_t s)
+{
+    return j.mult * s + j.plus;
 }
 
 #endif

@@ -1,5 +1,5 @@
-/* test_pcg32.c - the multi-lane fill, jump-ahead, and the division-free
- * bounded draw give exactly pbrt-v3's stream. */
+/* test_pcg32.c - the draws, jump-ahead, and the division-free bounded draw
+ * give exactly pbrt-v3's stream. */
 #include "check.h"
 #include "pcg32.h"
 #include "stream.h"
@@ -18,59 +18,30 @@ static void test_default_stream(void)
     CHECK(!bad, "default stream equals the plain PCG32");
 }
 
-static void test_fill_matches_serial(void)
+/* zt_jump_of(inc, k) is k steps: against serial steps up to 10^5, and a
+ * far jump against a chain of shorter ones. */
+static void test_jump(void)
 {
-    static uint32_t out[4096];
-    size_t sizes[] = {0, 1, 7, 8, 15, 16, 17, 31, 64, 1000, 4096};
-    size_t s, i;
-    for (s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
-        zt_pcg32 r, q;
-        int bad = 0;
-        zt_pcg32_set_sequence(&r, 12345u + s);
-        q = r;
-        zt_pcg32_fill(&r, out, sizes[s]);
-        for (i = 0; i < sizes[s]; ++i)
-            bad |= out[i] != zt_pcg32_next(&q);
-        CHECK(!bad, "fill of %zu equals serial draws", sizes[s]);
-        CHECK(r.state == q.state, "fill of %zu leaves the state after its draws", sizes[s]);
-    }
-}
-
-static void test_stream_skip_and_position(void)
-{
-    uint64_t skips[] = {0, 1, 5, 511, 512, 513, 100000, 1u << 31};
+    uint64_t ks[] = {0, 1, 5, 16, 511, 512, 513, 100000, 1u << 31, 0xfffffffffULL};
     size_t s;
-    for (s = 0; s < sizeof skips / sizeof skips[0]; ++s) {
-        zt_stream st;
-        zt_pcg32 r, pos;
-        uint64_t k;
-        uint32_t got, want;
-        zt_pcg32_default(&r);
-        zt_stream_reset(&st, &r);
-        (void)zt_stream_next(&st); /* start mid-buffer */
-        zt_pcg32_next(&r);
-        zt_stream_skip(&st, skips[s]);
-        if (skips[s] <= 100000) {
-            for (k = 0; k < skips[s]; ++k)
+    for (s = 0; s < sizeof ks / sizeof ks[0]; ++s) {
+        zt_pcg32 r;
+        uint64_t k, want, got;
+        zt_pcg32_set_sequence(&r, 977u + s);
+        got = zt_jump_apply(zt_jump_of(r.inc, ks[s]), r.state);
+        if (ks[s] <= 100000) {
+            for (k = 0; k < ks[s]; ++k)
                 zt_pcg32_next(&r);
+            want = r.state;
         } else {
-            /* a far skip equals many short ones (each checked above
-             * against serial draws) */
-            zt_stream near;
-            uint64_t left = skips[s];
-            zt_stream_reset(&near, &r);
-            while (left > 0) {
-                uint64_t step = left < 99991u ? left : 99991u;
-                zt_stream_skip(&near, step);
-                left -= step;
-            }
-            r = zt_stream_position(&near);
+            uint64_t left = ks[s];
+            zt_jump j = zt_jump_of(r.inc, 99991u);
+            want = r.state;
+            for (; left >= 99991u; left -= 99991u)
+                want = zt_jump_apply(j, want);
+            want = zt_jump_apply(zt_jump_of(r.inc, left), want);
         }
-        pos = zt_stream_position(&st);
-        CHECK(pos.state == r.state, "position after skip %llu", (unsigned long long)skips[s]);
-        got = zt_stream_next(&st);
-        want = zt_pcg32_next(&r);
-        CHECK(got == want, "draw after skip %llu: %08x vs %08x", (unsigned long long)skips[s], got, want);
+        CHECK(got == want, "jump of %llu steps", (unsigned long long)ks[s]);
     }
 }
 
@@ -103,30 +74,35 @@ static void test_fastmod(void)
 }
 
 /* Bounds near 2^31 reject about half the draws: the slow path must give
- * the same results and consume the same draws as pbrt-v3's loop. */
+ * the same results and consume the same draws as pbrt-v3's loop, with the
+ * precomputed magic and with the division. */
 static void test_bounded_with_rejections(void)
 {
-    uint32_t bounds[] = {1u, 3u, 0x80000001u, 0xc0000000u, 0xffffffffu, 5u};
-    zt_stream st;
-    zt_pcg32 r;
-    plain_rng p;
-    int i, bad = 0;
-    zt_pcg32_default(&r);
-    zt_stream_reset(&st, &r);
-    plain_rng_init(&p);
-    for (i = 0; i < 60000; ++i) {
-        uint32_t b = bounds[i % 6];
-        bad |= zt_stream_bounded(&st, b, zt_fastmod_magic(b)) != plain_bounded(&p, b);
+    uint32_t bounds[] = {1u, 3u, 0x80000001u, 0xc0000000u, 0xffffffffu, 5u, 2u, 16u};
+    int way;
+    for (way = 0; way < 2; ++way) {
+        zt_pcg32 r;
+        plain_rng p;
+        uint64_t s;
+        int i, bad = 0;
+        zt_pcg32_default(&r);
+        s = r.state;
+        plain_rng_init(&p);
+        for (i = 0; i < 80000; ++i) {
+            uint32_t b = bounds[i % 8];
+            uint32_t v = way ? zt_draw_bounded_div(&s, r.inc, b)
+                             : zt_draw_bounded(&s, r.inc, b, zt_fastmod_magic(b));
+            bad |= v != plain_bounded(&p, b);
+        }
+        CHECK(!bad, "bounded draws (%s) equal pbrt's", way ? "division" : "magic");
+        CHECK(zt_draw(&s, r.inc) == plain_next(&p), "and consumed the same draws");
     }
-    CHECK(!bad, "bounded draws equal pbrt's");
-    CHECK(zt_stream_next(&st) == plain_next(&p), "and consumed the same draws");
 }
 
 int main(void)
 {
     test_default_stream();
-    test_fill_matches_serial();
-    test_stream_skip_and_position();
+    test_jump();
     test_fastmod();
     test_bounded_with_rejections();
     return check_report("test_pcg32");
