@@ -43,30 +43,114 @@ void zt_gray_sobol_u32(uint32_t n, uint32_t sx, uint32_t sy, uint32_t *out)
 #if defined(__SSE2__)
 #include <emmintrin.h>
 
-/* zt_float_pbrt on four words.  SSE2 converts only signed words, so v is
- * split as hi * 2^16 + lo: both halves convert exactly, hi * 2^16 is
- * exact, and the one rounding of the sum is that of (float)v, to nearest
- * even.  Then the exact scale and pbrt's clamp. */
-static inline __m128 pbrt_float_x4(__m128i v)
+/* Blocks.  An aligned block of 2^k Gray-code points (k = 2 or 4) starting
+ * at index i is P ^ off[t], t < 2^k, where off[t] is the XOR of the
+ * columns 0..k-1 that the Gray code of t selects: the same for every
+ * block (and nonzero only in the top k bits, for both matrices).  The
+ * next block starts at P ^ off[2^k - 1] ^ C[ctz(i + 2^k)].
+ *
+ * The conversion.  pbrt's float of v is RNE(v) * 2^-32, RNE rounding to
+ * 24 bits.  Split v = hi * 2^16 + lo: hi * 2^-16 and lo * 2^-32 are exact
+ * floats and their float sum is the one rounding of v * 2^-32, which is
+ * RNE(v) * 2^-32 (scaling by 2^-32 commutes with rounding: no subnormals
+ * here).  In a block only the top bits of v change, so lo is the block's:
+ * lo * 2^-32 is computed once.  And hi * 2^-16 comes without a convert:
+ * the float with bits 0x3f800000 | hi << 7 is exactly 1 + hi * 2^-16, and
+ * hi << 7 of P ^ off[t] is (hi << 7 of P) ^ (off[t] >> 9).  So four
+ * values cost an XOR, a subtraction of 1, the addition of lo * 2^-32
+ * (the rounding) and pbrt's clamp. */
+#define ZT_GRAY_BLOCKS 1
+
+/* The block's common part of the conversion of P. */
+typedef struct block_base {
+    __m128i one_hi; /* 0x3f800000 | hi << 7, in every lane */
+    __m128 lo;      /* lo * 2^-32, in every lane */
+} block_base;
+
+static inline block_base block_base_of(uint32_t p)
 {
-    __m128 hi = _mm_cvtepi32_ps(_mm_srli_epi32(v, 16));
-    __m128 lo = _mm_cvtepi32_ps(_mm_and_si128(v, _mm_set1_epi32(0xffff)));
-    __m128 f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65536.0f)), lo);
-    return _mm_min_ps(_mm_mul_ps(f, _mm_set1_ps(0x1p-32f)), _mm_set1_ps(0x1.fffffep-1f));
+    block_base b;
+    b.one_hi = _mm_set1_epi32((int)(0x3f800000u | ((p >> 9) & 0x007fff80u)));
+    b.lo = _mm_set1_ps((float)(int32_t)(p & 0xffffu) * 0x1p-32f);
+    return b;
 }
 
-/* An aligned block of four Gray-code points is P, P^C0, P^C0^C1, P^C1
- * (the steps inside it are columns ctz(4b+1), ctz(4b+2), ctz(4b+3) =
- * 0, 1, 0 for every b), and the next block starts at P^C1^C[ctz(4b+4)].
- * So four points cost two XORs of constant vectors and one ctz. */
-#define ZT_GRAY_BLOCKS 1
+/* pbrt's floats of P ^ off for four offsets; off9 holds off >> 9. */
+static inline __m128 block_float_x4(block_base b, __m128i off9)
+{
+    __m128 h = _mm_sub_ps(_mm_castsi128_ps(_mm_xor_si128(b.one_hi, off9)), _mm_set1_ps(1.0f));
+    return _mm_min_ps(_mm_add_ps(h, b.lo), _mm_set1_ps(0x1.fffffep-1f));
+}
+
+/* off[t] >> 9 for blocks of 16 (the first four: blocks of 4). */
+static const int32_t zt_off9_x[16] = {
+    0x000000, 0x400000, 0x600000, 0x200000, 0x300000, 0x700000, 0x500000, 0x100000,
+    0x180000, 0x580000, 0x780000, 0x380000, 0x280000, 0x680000, 0x480000, 0x080000};
+static const int32_t zt_off9_y[16] = {
+    0x000000, 0x400000, 0x200000, 0x600000, 0x300000, 0x700000, 0x100000, 0x500000,
+    0x280000, 0x680000, 0x080000, 0x480000, 0x180000, 0x580000, 0x380000, 0x780000};
+/* off[15] and off[3]: the last point of a block. */
+#define ZT_LAST16_X 0x10000000u
+#define ZT_LAST16_Y 0xf0000000u
+#define ZT_LAST4_X 0x40000000u
+#define ZT_LAST4_Y 0xc0000000u
+
+static inline __m128i off9(const int32_t *t)
+{
+    return _mm_loadu_si128((const __m128i *)(const void *)t);
+}
+
+/* From index i (a multiple of 16) while 16 points remain; returns the
+ * next index.  n - i >= 16, not i + 16 <= n: that wraps near 2^32. */
+static uint32_t gray_vdc_x16(uint32_t i, uint32_t n, uint32_t *v, float *out)
+{
+    const __m128i o0 = off9(zt_off9_x), o1 = off9(zt_off9_x + 4);
+    const __m128i o2 = off9(zt_off9_x + 8), o3 = off9(zt_off9_x + 12);
+    for (; n - i >= 16; i += 16) {
+        block_base b = block_base_of(*v);
+        _mm_storeu_ps(out + i, block_float_x4(b, o0));
+        _mm_storeu_ps(out + i + 4, block_float_x4(b, o1));
+        _mm_storeu_ps(out + i + 8, block_float_x4(b, o2));
+        _mm_storeu_ps(out + i + 12, block_float_x4(b, o3));
+        *v ^= ZT_LAST16_X ^ (0x80000000u >> zt_ctz32(i + 16u));
+    }
+    return i;
+}
+
+/* The same with blocks of 4, from index i (a multiple of 4). */
 static uint32_t gray_vdc_x4(uint32_t i, uint32_t n, uint32_t *v, float *out)
 {
-    const __m128i off = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
-    for (; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
-        __m128i p = _mm_xor_si128(_mm_set1_epi32((int)*v), off);
-        _mm_storeu_ps(out + i, pbrt_float_x4(p));
-        *v ^= 0x40000000u ^ (0x80000000u >> zt_ctz32(i + 4u));
+    const __m128i o0 = off9(zt_off9_x);
+    for (; n - i >= 4; i += 4) {
+        _mm_storeu_ps(out + i, block_float_x4(block_base_of(*v), o0));
+        *v ^= ZT_LAST4_X ^ (0x80000000u >> zt_ctz32(i + 4u));
+    }
+    return i;
+}
+
+/* Four 2D points from the x and y floats: x0 y0 x1 y1, x2 y2 x3 y3. */
+static inline void store_points_x4(zt_float2 *out, __m128 fx, __m128 fy)
+{
+    _mm_storeu_ps(&out[0].x, _mm_unpacklo_ps(fx, fy));
+    _mm_storeu_ps(&out[2].x, _mm_unpackhi_ps(fx, fy));
+}
+
+static uint32_t gray_sobol_x16(uint32_t i, uint32_t n, uint32_t *x, uint32_t *y,
+                               zt_float2 *out)
+{
+    const __m128i x0 = off9(zt_off9_x), x1 = off9(zt_off9_x + 4);
+    const __m128i x2 = off9(zt_off9_x + 8), x3 = off9(zt_off9_x + 12);
+    const __m128i y0 = off9(zt_off9_y), y1 = off9(zt_off9_y + 4);
+    const __m128i y2 = off9(zt_off9_y + 8), y3 = off9(zt_off9_y + 12);
+    for (; n - i >= 16; i += 16) {
+        unsigned c = zt_ctz32(i + 16u);
+        block_base bx = block_base_of(*x), by = block_base_of(*y);
+        store_points_x4(out + i, block_float_x4(bx, x0), block_float_x4(by, y0));
+        store_points_x4(out + i + 4, block_float_x4(bx, x1), block_float_x4(by, y1));
+        store_points_x4(out + i + 8, block_float_x4(bx, x2), block_float_x4(by, y2));
+        store_points_x4(out + i + 12, block_float_x4(bx, x3), block_float_x4(by, y3));
+        *x ^= ZT_LAST16_X ^ (0x80000000u >> c);
+        *y ^= ZT_LAST16_Y ^ zt_sobol_matrix1[c];
     }
     return i;
 }
@@ -74,72 +158,13 @@ static uint32_t gray_vdc_x4(uint32_t i, uint32_t n, uint32_t *v, float *out)
 static uint32_t gray_sobol_x4(uint32_t i, uint32_t n, uint32_t *x, uint32_t *y,
                               zt_float2 *out)
 {
-    /* y columns 0 and 1 are 0x80000000 and 0xc0000000 */
-    const __m128i ox = _mm_setr_epi32(0, (int)0x80000000u, (int)0xc0000000u, 0x40000000);
-    const __m128i oy = _mm_setr_epi32(0, (int)0x80000000u, 0x40000000, (int)0xc0000000u);
-    for (; n - i >= 4; i += 4) { /* not i + 4 <= n: it wraps at n >= 2^32 - 4 */
+    const __m128i x0 = off9(zt_off9_x), y0 = off9(zt_off9_y);
+    for (; n - i >= 4; i += 4) {
         unsigned c = zt_ctz32(i + 4u);
-        __m128 fx = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*x), ox));
-        __m128 fy = pbrt_float_x4(_mm_xor_si128(_mm_set1_epi32((int)*y), oy));
-        _mm_storeu_ps(&out[i].x, _mm_unpacklo_ps(fx, fy));     /* x0 y0 x1 y1 */
-        _mm_storeu_ps(&out[i + 2].x, _mm_unpackhi_ps(fx, fy)); /* x2 y2 x3 y3 */
-        *x ^= 0x40000000u ^ (0x80000000u >> c);
-        *y ^= 0xc0000000u ^ zt_sobol_matrix1[c];
-    }
-    return i;
-}
-
-/* The same on aligned blocks of sixteen: the points of the block at 16b
- * are P ^ off[t], t < 16, where off[t] is the XOR of the columns 0..3
- * that the Gray code of t selects (so the same for every block), and the
- * next block starts at P ^ off[15] ^ C[ctz(16b + 16)].  Sixteen points
- * cost one broadcast, four XORs of constant vectors and one ctz per
- * coordinate; the conversions are all that is left. */
-#define ZT_OFF16_X 0, (int)0x80000000u, (int)0xc0000000u, 0x40000000, \
-                   0x60000000, (int)0xe0000000u, (int)0xa0000000u, 0x20000000, \
-                   0x30000000, (int)0xb0000000u, (int)0xf0000000u, 0x70000000, \
-                   0x50000000, (int)0xd0000000u, (int)0x90000000u, 0x10000000
-#define ZT_OFF16_Y 0, (int)0x80000000u, 0x40000000, (int)0xc0000000u, \
-                   0x60000000, (int)0xe0000000u, 0x20000000, (int)0xa0000000u, \
-                   0x50000000, (int)0xd0000000u, 0x10000000, (int)0x90000000u, \
-                   0x30000000, (int)0xb0000000u, 0x70000000, (int)0xf0000000u
-static const int32_t zt_off16_x[16] = {ZT_OFF16_X};
-static const int32_t zt_off16_y[16] = {ZT_OFF16_Y};
-
-static uint32_t gray_vdc_x16(uint32_t n, uint32_t *v, float *out)
-{
-    const __m128i o0 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 0));
-    const __m128i o1 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 4));
-    const __m128i o2 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 8));
-    const __m128i o3 = _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + 12));
-    uint32_t i;
-    for (i = 0; n - i >= 16; i += 16) { /* not i + 16 <= n: it wraps near 2^32 */
-        __m128i p = _mm_set1_epi32((int)*v);
-        _mm_storeu_ps(out + i, pbrt_float_x4(_mm_xor_si128(p, o0)));
-        _mm_storeu_ps(out + i + 4, pbrt_float_x4(_mm_xor_si128(p, o1)));
-        _mm_storeu_ps(out + i + 8, pbrt_float_x4(_mm_xor_si128(p, o2)));
-        _mm_storeu_ps(out + i + 12, pbrt_float_x4(_mm_xor_si128(p, o3)));
-        *v ^= 0x10000000u ^ (0x80000000u >> zt_ctz32(i + 16u));
-    }
-    return i;
-}
-
-static uint32_t gray_sobol_x16(uint32_t n, uint32_t *x, uint32_t *y, zt_float2 *out)
-{
-    uint32_t i, k;
-    for (i = 0; n - i >= 16; i += 16) { /* not i + 16 <= n: it wraps near 2^32 */
-        unsigned c = zt_ctz32(i + 16u);
-        __m128i px = _mm_set1_epi32((int)*x), py = _mm_set1_epi32((int)*y);
-        for (k = 0; k < 16; k += 4) {
-            __m128 fx = pbrt_float_x4(_mm_xor_si128(
-                px, _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_x + k))));
-            __m128 fy = pbrt_float_x4(_mm_xor_si128(
-                py, _mm_loadu_si128((const __m128i *)(const void *)(zt_off16_y + k))));
-            _mm_storeu_ps(&out[i + k].x, _mm_unpacklo_ps(fx, fy));     /* x0 y0 x1 y1 */
-            _mm_storeu_ps(&out[i + k + 2].x, _mm_unpackhi_ps(fx, fy)); /* x2 y2 x3 y3 */
-        }
-        *x ^= 0x10000000u ^ (0x80000000u >> c);
-        *y ^= 0xf0000000u ^ zt_sobol_matrix1[c];
+        store_points_x4(out + i, block_float_x4(block_base_of(*x), x0),
+                        block_float_x4(block_base_of(*y), y0));
+        *x ^= ZT_LAST4_X ^ (0x80000000u >> c);
+        *y ^= ZT_LAST4_Y ^ zt_sobol_matrix1[c];
     }
     return i;
 }
@@ -149,7 +174,7 @@ void zt_gray_vdc_float(uint32_t n, uint32_t scramble, float *out)
 {
     uint32_t v = scramble, i = 0;
 #ifdef ZT_GRAY_BLOCKS
-    i = gray_vdc_x16(n, &v, out);
+    i = gray_vdc_x16(0, n, &v, out);
     i = gray_vdc_x4(i, n, &v, out);
 #endif
     for (; i < n; ++i) {
@@ -162,7 +187,7 @@ void zt_gray_sobol_float(uint32_t n, uint32_t sx, uint32_t sy, zt_float2 *out)
 {
     uint32_t x = sx, y = sy, i = 0;
 #ifdef ZT_GRAY_BLOCKS
-    i = gray_sobol_x16(n, &x, &y, out);
+    i = gray_sobol_x16(0, n, &x, &y, out);
     i = gray_sobol_x4(i, n, &x, &y, out);
 #endif
     for (; i < n; ++i) {

@@ -32,7 +32,9 @@ static inline uint64_t zt_fastmod_magic(uint32_t b)
     return UINT64_MAX / b + 1u;
 }
 
-static inline uint32_t zt_mulhi64_32(uint64_t lo, uint32_t b)
+/* (lo * b) >> 64, which is < b.  The result is 64 bits wide so that a
+ * caller adding it to a pointer needs no zero-extension. */
+static inline uint64_t zt_mulhi64_32(uint64_t lo, uint32_t b)
 {
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
     /* One mulq.  (Written as (unsigned __int128)lo * b, GCC 12 turns the
@@ -41,34 +43,35 @@ static inline uint32_t zt_mulhi64_32(uint64_t lo, uint32_t b)
     uint64_t hi, low;
     __asm__("mulq %3" : "=a"(low), "=d"(hi) : "0"(lo), "rm"((uint64_t)b) : "cc");
     (void)low;
-    return (uint32_t)hi;
+    return hi;
 #elif defined(__SIZEOF_INT128__)
     /* One 64x64 -> 128 multiply. */
     __extension__ typedef unsigned __int128 zt_u128;
-    return (uint32_t)(((zt_u128)lo * b) >> 64);
+    return (uint64_t)(((zt_u128)lo * b) >> 64);
 #else
     /* (lo * b) >> 64 in two 32x32 halves. */
     uint64_t p0 = (lo & 0xffffffffu) * b;
     uint64_t p1 = (lo >> 32) * b;
-    return (uint32_t)((p1 + (p0 >> 32)) >> 32);
+    return (p1 + (p0 >> 32)) >> 32;
 #endif
 }
 
-static inline uint32_t zt_fastmod(uint32_t a, uint64_t magic, uint32_t b)
+static inline uint64_t zt_fastmod(uint32_t a, uint64_t magic, uint32_t b)
 {
     return zt_mulhi64_32(magic * a, b);
 }
 
 /* pbrt-v3's UniformUInt32(b): threshold = 2^32 mod b; draw r until
- * r >= threshold; return r % b.  threshold < b, so r >= b passes without
- * computing it: the rejection test costs one compare in all but a
- * b / 2^32 fraction of draws.  magic = zt_fastmod_magic(b). */
-static inline uint32_t zt_draw_bounded(uint64_t *s, uint64_t inc, uint32_t b,
+ * r >= threshold; return r % b (< b, in 64 bits as above).  threshold < b,
+ * so r >= b passes without computing it: the rejection test costs one
+ * compare in all but a b / 2^32 fraction of draws.
+ * magic = zt_fastmod_magic(b). */
+static inline uint64_t zt_draw_bounded(uint64_t *s, uint64_t inc, uint32_t b,
                                        uint64_t magic)
 {
     uint32_t r = zt_draw(s, inc);
     if (r < b) {
-        uint32_t threshold = zt_fastmod(0u - b, magic, b);
+        uint32_t threshold = (uint32_t)zt_fastmod(0u - b, magic, b);
         while (r < threshold)
             r = zt_draw(s, inc);
     }
