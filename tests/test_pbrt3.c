@@ -1,8 +1,10 @@
 /* test_pbrt3.c - PBRT3 mode against an independent plain rendition of
- * pbrt-v3 (bench/pbrt3_plain.h) over many configurations; the whole pixel
- * a net; shuffles are permutations; errors where pbrt-v3 aborts; limits.
- * (The eight streams of the real pbrt-v3 are tests of their own, through
- * tests/pbrt3_stream.c.) */
+ * pbrt-v3 (bench/pbrt3_plain.h: written for clarity, not speed) over many
+ * configurations, shuffles past the fast-remainder table included; the
+ * block fills against the scalar conversion at rounding ties; the whole
+ * pixel a net; shuffles are permutations; NO_SHUFFLE spends the same
+ * draws; errors where pbrt-v3 aborts; limits.  (The eight streams of the
+ * real pbrt-v3 are tests of their own, through tests/pbrt3_stream.c.) */
 #include <stdlib.h>
 
 #include "check.h"
@@ -128,6 +130,57 @@ static void test_against_plain(void)
     compare_config(1024, 2, NULL, 0, a2, 1, 123456);
     compare_config(8, 3, a1 + 2, 1, a2 + 3, 1, 0x7fffffff);
     compare_config(4096, 1, a1 + 3, 1, NULL, 0, 9);
+    /* Bounds past the 2^16 of the fast-remainder table divide: an outer
+     * shuffle of 2^17 samples (1D, 2D, blocks of 2), and inner shuffles
+     * of 2^17 elements. */
+    {
+        uint32_t two[] = {2}, big[] = {1u << 17};
+        compare_config(1u << 17, 1, two, 1, two, 1, 5);
+        compare_config(1, 1, big, 1, big, 1, 0);
+    }
+}
+
+/* The Gray-code fills work on blocks of 16 and 4 points with the block's
+ * shared low bits (lib/graycode.c): every length's floats must equal
+ * pbrt's scalar conversion of the 32-bit values, above all where the
+ * rounding is a tie (the low bits of the scramble exactly half an ulp at
+ * each of the rounding positions 5..8 of values in [2^28, 2^32)), next to
+ * the 1.0 edge, and where a rounding carries into the block's top bits. */
+static void test_block_fill_at_ties(void)
+{
+    static float f[1100];
+    static zt_float2 p[1100];
+    static uint32_t u[2 * 1100];
+    const uint32_t lens[] = {1, 3, 4, 5, 15, 16, 17, 19, 20, 31, 32, 36, 48, 63, 64, 65, 1027};
+    uint64_t h = 7;
+    int t, bad = 0;
+    size_t l;
+    for (t = 0; t < 4000; ++t) {
+        uint32_t s, k;
+        h = h * 6364136223846793005ULL + 1442695040888963407ULL;
+        s = (uint32_t)(h >> 32);
+        switch (t % 8) {
+        case 0: case 1: case 2: case 3: { /* a tie at bit 5 + t % 4 */
+            uint32_t pos = 5u + (uint32_t)(t % 4);
+            s = (s & ~((2u << pos) - 1u)) | (1u << (pos - 1u)) | ((uint32_t)(t & 8) << (pos - 3u));
+            break;
+        }
+        case 4: s |= 0x0fffffffu; break;        /* rounding carries into the top bits */
+        case 5: s = 0xffffff7fu + (uint32_t)(t / 8 % 3); break; /* the 1.0 edge */
+        default: break;                         /* random */
+        }
+        l = (size_t)t % (sizeof lens / sizeof lens[0]);
+        zt_van_der_corput(lens[l], s, f);
+        zt_van_der_corput_u32(lens[l], s, u);
+        for (k = 0; k < lens[l]; ++k)
+            bad |= float_bits(f[k]) != float_bits(plain_float(u[k]));
+        zt_sobol02(lens[l], ~s, s, p);
+        zt_sobol02_u32(lens[l], ~s, s, u);
+        for (k = 0; k < lens[l]; ++k)
+            bad |= float_bits(p[k].x) != float_bits(plain_float(u[2 * k])) ||
+                   float_bits(p[k].y) != float_bits(plain_float(u[2 * k + 1]));
+    }
+    CHECK(!bad, "block fills equal pbrt's conversion at ties, edges and carries");
 }
 
 /* The whole pixel of every dimension is a net; the shuffles lose no
@@ -199,6 +252,40 @@ static void test_pixel_is_net_and_permutation(void)
         zt_sampler_destroy(a);
         zt_sampler_destroy(b);
     }
+}
+
+/* NO_SHUFFLE keeps every draw: after a pixel with arrays of every shape
+ * (zero-length, 2, 4, 64, and an outer shuffle past the fast-remainder
+ * table) the fallback draws of both samplers agree. */
+static void test_no_shuffle_spends_the_same_draws(void)
+{
+    const int32_t spps[] = {16, 1 << 17};
+    int c, bad = 0;
+    for (c = 0; c < 2; ++c) {
+        zt_sampler *a = make(spps[c], 2, 0), *b = make(spps[c], 2, ZT_FLAG_NO_SHUFFLE);
+        const int32_t sizes[] = {0, 2, 4, 64};
+        int k, pix;
+        for (k = 0; k < (c ? 2 : 4); ++k) {
+            CHECK_STATUS(zt_request_1d_array(a, sizes[k]), ZT_OK);
+            CHECK_STATUS(zt_request_1d_array(b, sizes[k]), ZT_OK);
+            CHECK_STATUS(zt_request_2d_array(a, sizes[k]), ZT_OK);
+            CHECK_STATUS(zt_request_2d_array(b, sizes[k]), ZT_OK);
+        }
+        for (pix = 0; pix < 2; ++pix) {
+            zt_start_pixel(a, pix, 0);
+            zt_start_pixel(b, pix, 0);
+            (void)zt_get_1d(a); /* the sampled dimensions */
+            (void)zt_get_1d(a);
+            (void)zt_get_1d(b);
+            (void)zt_get_1d(b);
+            bad |= float_bits(zt_get_1d(a)) != float_bits(zt_get_1d(b)); /* a fallback */
+            zt_start_next_sample(a);
+            zt_start_next_sample(b);
+        }
+        zt_sampler_destroy(a);
+        zt_sampler_destroy(b);
+    }
+    CHECK(!bad, "NO_SHUFFLE with arrays of every shape spends the same draws");
 }
 
 static void test_errors_where_pbrt_aborts(void)
@@ -283,7 +370,9 @@ static void test_limits(void)
 int main(void)
 {
     test_against_plain();
+    test_block_fill_at_ties();
     test_pixel_is_net_and_permutation();
+    test_no_shuffle_spends_the_same_draws();
     test_errors_where_pbrt_aborts();
     test_limits();
     return check_report("test_pbrt3");
