@@ -3,7 +3,11 @@
 #
 #   make bench          every benchmark; writes bench/out/report.md,
 #                       bench/out/*.csv, bench/out/error-vs-time.png and
-#                       prints the report's tables (a few minutes)
+#                       prints a summary ending with the verdict line
+#                       ("speed targets met N/M: ...") (a few minutes)
+#   make bench-check    the same, and fails (exit status 3 from report.py)
+#                       when a speed target is missed: for a quiet
+#                       machine, not for CI
 #   make bench-quick    the same at small sizes into $(B)/bench/quick (CI:
 #                       keeps it from rotting; no timing asserted)
 #   make bench-publish  make bench, then copy the report and the plot to
@@ -19,7 +23,7 @@ BENCH_REPORT_ARGS ?=
 BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/speed_pbrt3.c \
               bench/speed_pixel.c bench/error.c \
               tools/scene.c tools/render.c
-BENCH_HDR  := bench/bench.h bench/speed.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
+BENCH_HDR  := bench/bench.h bench/speed.h bench/pbrt3_peer.h bench/pbrt3_plain.h tools/scene.h tools/render.h include/zerotwo.h
 BENCH_BIN  := $(B)/bench/zt-bench
 BENCH_TESTS := $(B)/bench/test_bench_integrands $(B)/bench/test_bench_fit
 BENCH_FLAGS = $(ZT_CFLAGS) $(BENCH_OPT)
@@ -37,9 +41,12 @@ ALL_TARGETS += $(BENCH_BIN)
 CHECK_DEPS  += $(BENCH_TESTS)
 CHECK_TESTS += $(BENCH_TESTS)
 
-.PHONY: bench bench-quick bench-publish
+.PHONY: bench bench-check bench-quick bench-publish
 bench: $(BENCH_BIN) $(B)/libzerotwo.so
 	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out
+
+bench-check: $(BENCH_BIN) $(B)/libzerotwo.so
+	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out --check
 
 bench-quick: $(BENCH_BIN) $(B)/libzerotwo.so
 	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out $(B)/bench/quick --quick

@@ -1,7 +1,8 @@
 # bench/meson.build - the speed-against-error benchmark; the same as
 # bench/bench.mk.  `meson compile -C build bench` (or `ninja -C build
-# bench`) runs it and writes bench/out/; `bench-quick` the small variant
-# into the build dir.  The benchmark and its baselines at -O3.
+# bench`) runs it and writes bench/out/; `bench-check` the same, failing
+# when a speed target is missed; `bench-quick` the small variant into the
+# build dir.  The benchmark and its baselines at -O3.
 bench_inc = include_directories('.', '../tools')
 bench_exe = executable('zt-bench',
   files('main.c', 'common.c', 'fit.c', 'speed.c', 'speed_pbrt3.c',
@@ -28,5 +29,7 @@ bench_args = [files('report.py'), '--bin', bench_exe,
   ', debug=' + get_option('debug').to_string() + ', b_ndebug=' + get_option('b_ndebug')]
 run_target('bench', command : [bench_py] + bench_args +
   ['--out', meson.project_source_root() / 'bench' / 'out'])
+run_target('bench-check', command : [bench_py] + bench_args +
+  ['--out', meson.project_source_root() / 'bench' / 'out', '--check'])
 run_target('bench-quick', command : [bench_py] + bench_args +
   ['--out', meson.project_build_root() / 'bench-quick', '--quick'])

@@ -10,8 +10,17 @@ report's tables.
 --quick runs small sizes (CI: it keeps the benchmark from rotting; no
 timing is asserted).  --publish copies the report and the plot to
 bench/report.md and bench/error-vs-time.png (the committed copies).
-The exit status is 0 when every part ran (a missed target is reported,
-not an error), 1 when a part failed.
+
+The terminal gets a short summary; the whole report is OUT/report.md.
+The last line is the verdict over every speed row that has a target
+(speed.csv, and the Python CSV when there is one): a row meets its
+target when the upper quartile of its per-repetition ratios is within
+it (rows that carry only a median are judged on it, and say so).
+
+The exit status is 1 when a part failed to run; else 0, or with --check
+3 when a speed target is missed (make bench-check).  OUT/equal_time.csv
+and OUT/blue_noise.csv, when another part has written them, become
+tables of the report.
 """
 import argparse
 import csv
@@ -30,6 +39,22 @@ INTEGRANDS = [("gauss", "(a) Gaussian exp(-((x-0.37)^2+(y-0.61)^2)/0.1)"),
               ("disk", "(b) disk indicator, radius 0.4 at (0.5, 0.5)"),
               ("scene", "(c) demo scene of zt-render")]
 PYTHON_TARGET = 0.5
+# How the PBRT3 rows' baseline was made and checked (bench/README.md has
+# the numbers of the check and how to repeat it).
+PEER_NOTE = (
+    "The `start_pixel_*` rows time PBRT3 `zt_start_pixel` against "
+    "`bench/pbrt3_peer.h`: pbrt-v3's `ZeroTwoSequenceSampler::StartPixel` "
+    "written in C with pbrt-v3's own operations (PCG32 drawn one at a time, "
+    "`UniformUInt32(b)` with its two divisions, `__builtin_ctz`, a Point2f "
+    "swapped as one 8-byte value, everything inlined, compiled with the "
+    "benchmark at -O3), whose first pixel must equal zerotwo's bit for bit.  "
+    "Timed in one harness with pbrt-v3's own sampler sources (13d871f, "
+    "unmodified, g++ -O3) on the four shapes of these rows, it gave pbrt-v3's "
+    "bits and ran at 0.95-1.02 of pbrt-v3's time with 97-101% of its "
+    "instructions (callgrind) on an Intel Xeon (Sapphire Rapids), so these "
+    "ratios are against pbrt-v3's own speed; `bench/pbrt3_plain.h`, the "
+    "plain rendition the tests compare with, is not a speed baseline "
+    "(bench/README.md).")
 
 
 def ensure_packages():
@@ -118,6 +143,46 @@ def table(header, rows):
     return "\n".join(out)
 
 
+def verdict_stat(r):
+    """The number a row's target is checked against, and its name: the
+    upper quartile of the per-repetition ratios where the row has them
+    (a target met by the median alone could be missed in a quarter of
+    the repetitions), else the row's ratio of medians."""
+    q3 = r.get("ratio_q3")
+    if q3 not in (None, ""):
+        return float(q3), "upper quartile"
+    return float(r["ratio"]), "median only"
+
+
+def targets_met(rows):
+    """(rows checked, rows missed) over the rows with a target; each entry
+    is (row, statistic, how)."""
+    checked, missed = [], []
+    for r in rows:
+        if not r.get("target"):
+            continue
+        v, how = verdict_stat(r)
+        checked.append((r, v, how))
+        if v > float(r["target"]):
+            missed.append((r, v, how))
+    return checked, missed
+
+
+def verdict_line(rows, quick):
+    checked, missed = targets_met(rows)
+    line = "speed targets met %d/%d" % (len(checked) - len(missed), len(checked))
+    if missed:
+        line += ": " + ", ".join("%s %.2f > %.2f" % (r["benchmark"], v, float(r["target"]))
+                                 for r, v, _ in missed)
+    line += " (upper quartile of the per-repetition ratios"
+    if any(how == "median only" for _, _, how in checked):
+        line += "; median where a row has no per-repetition ratios"
+    line += ")"
+    if quick:
+        line += " [quick run: not asserted]"
+    return line
+
+
 def speed_table(rows, quick):
     body = []
     for r in rows:
@@ -125,12 +190,17 @@ def speed_table(rows, quick):
         ratio = float(r["ratio"])
         met = ""
         if target:
-            met = ("yes" if ratio <= float(target) else
-                   "**no** (%.2fx the target)" % (ratio / float(target)))
+            v, how = verdict_stat(r)
+            met = ("yes" if v <= float(target) else
+                   "**no** (%.2fx the target)" % (v / float(target)))
+            if how == "median only":
+                met += " (median only)"
             if quick:
                 met += " (quick: not asserted)"
         spread = ("%s–%s" % (r["ratio_min"], r["ratio_max"])
                   if r.get("ratio_min") else "")
+        quart = ("%s / %s / %s" % (r["ratio_q1"], r["ratio_q2"], r["ratio_q3"])
+                 if r.get("ratio_q3") else "")
         per = ""
         if r.get("zerotwo_ns_per_unit"):
             per = "%s / %s per %s" % (fmt_ns(r["zerotwo_ns_per_unit"]),
@@ -141,11 +211,75 @@ def speed_table(rows, quick):
                                       fmt_s(r["zerotwo_min_s"]), fmt_s(r["zerotwo_max_s"])),
                      "%s [%s, %s]" % (fmt_s(r["baseline_median_s"]),
                                       fmt_s(r["baseline_min_s"]), fmt_s(r["baseline_max_s"])),
-                     "%.3f" % ratio, spread, per,
+                     "%.3f" % ratio, quart, spread, per,
                      ("<= " + target) if target else "(info)", met])
     return table(["benchmark", "zerotwo median [min, max]",
-                  "baseline median [min, max]", "ratio", "per-run ratio min–max",
-                  "zerotwo / baseline", "target", "met"], body)
+                  "baseline median [min, max]", "ratio", "per-run ratio q1 / median / q3",
+                  "per-run ratio min–max", "zerotwo / baseline", "target", "met"], body)
+
+
+def csv_table(rows):
+    """Any CSV as a table, numbers to 4 significant digits."""
+    if not rows:
+        return "(no rows)"
+    cols = list(rows[0].keys())
+
+    def cell(v):
+        try:
+            f = float(v)
+        except (TypeError, ValueError):
+            return v or ""
+        return v if f == int(f) and "." not in v and "e" not in v.lower() else "%.4g" % f
+    return table(cols, [[cell(r.get(c)) for c in cols] for r in rows])
+
+
+def other_tables(out):
+    """OUT/equal_time.csv and OUT/blue_noise.csv, written by other parts of
+    the benchmark, as sections of the report; nothing when absent."""
+    parts = []
+    for name, title, note in [
+            ("equal_time.csv", "Equal-time efficiency",
+             "Each sampler's RMSE and cost per camera sample on the same "
+             "scene; efficiency = 1 / (RMSE^2 x time), and relative to the "
+             "stratified and random samplers (bench/out/equal_time.csv)."),
+            ("blue_noise.csv", "Blue noise",
+             "RMSE and the low-frequency share of the error spectrum "
+             "(low_freq_ratio) per sampler and spp (bench/out/blue_noise.csv).")]:
+        path = os.path.join(out, name)
+        if not os.path.exists(path):
+            continue
+        try:
+            rows = read_csv(path)
+        except (OSError, csv.Error) as e:
+            parts.append("## %s\n\n%s could not be read: %s" % (title, name, e))
+            continue
+        parts.append("## %s\n\n%s\n\n%s" % (title, note, csv_table(rows)))
+    return "\n\n".join(parts)
+
+
+def terminal_summary(head, acc_rows, speed, py_rows, quick, out):
+    """What the terminal shows: the run's header, the accuracy targets,
+    one line per speed row with a target, the verdict last."""
+    lines = [head, ""]
+    acc_missed = [r for r in acc_rows if r[3] != "yes"]
+    lines.append("accuracy targets met %d/%d%s" % (
+        len(acc_rows) - len(acc_missed), len(acc_rows),
+        "".join("; missed: %s %s (%s)" % (r[0], r[2], r[1]) for r in acc_missed)))
+    lines.append("")
+    lines.append("%-36s %8s %8s %8s  %s" % ("speed row", "median", "q3", "target", "met"))
+    for r in list(speed) + list(py_rows):
+        if not r.get("target"):
+            continue
+        v, how = verdict_stat(r)
+        lines.append("%-36s %8.3f %8s %8s  %s" % (
+            r["benchmark"], float(r["ratio"]),
+            "%.3f" % v if how == "upper quartile" else "-", "<= " + r["target"],
+            ("yes" if v <= float(r["target"]) else "NO")
+            + (" (median only)" if how == "median only" else "")))
+    lines.append("")
+    lines.append("report: the whole report is %s" % os.path.join(out, "report.md"))
+    lines.append(verdict_line(list(speed) + list(py_rows), quick))
+    return "\n".join(lines)
 
 
 def error_tables(err, slopes):
@@ -207,15 +341,18 @@ def key_table(err, slopes, speed, py_rows, stamp, model, cores, commit):
                                    fmt_ns(r["baseline_ns_per_unit"]),
                                    r["unit"].replace("_", " "))
                if r.get("zerotwo_ns_per_unit") else "")
-        srows.append([r["benchmark"], "%.2f" % float(r["ratio"]), "<= " + r["target"],
-                      "yes" if float(r["ratio"]) <= float(r["target"]) else "no", per])
-    t2 = table(["speed (zerotwo / baseline, medians)", "ratio", "target", "met",
-                "zerotwo / baseline"], srows)
+        v, how = verdict_stat(r)
+        srows.append([r["benchmark"], "%.2f" % float(r["ratio"]),
+                      "%.2f" % v if how == "upper quartile" else "",
+                      "<= " + r["target"], "yes" if v <= float(r["target"]) else "no", per])
+    t2 = table(["speed (zerotwo / baseline)", "ratio of medians", "upper quartile",
+                "target", "met", "zerotwo / baseline"], srows)
     return ("Measured %s on %s (%d cores), commit %s.\n\n%s\n\n%s\n"
             % (stamp, model, cores, commit, t1, t2))
 
 
 def accuracy_targets(err, slopes):
+    """The table of the accuracy targets, and its rows."""
     sl = {(r["integrand"], r["sampler"]): float(r["slope"]) for r in slopes}
     rm = {(r["integrand"], r["sampler"], int(r["n"])): float(r["rmse"]) for r in err}
     rows = []
@@ -237,7 +374,7 @@ def accuracy_targets(err, slopes):
         rows.append(["random / pixel-owen RMSE on gauss at N=%d%s" %
                      (n, "" if n == 4096 else " (quick run: largest N)"),
                      ">= 30", "%.1f" % f, "yes" if f >= 30 else "**no**"])
-    return table(["target", "required", "measured", "met"], rows)
+    return table(["target", "required", "measured", "met"], rows), rows
 
 
 def main():
@@ -253,6 +390,8 @@ def main():
     ap.add_argument("--commit", default="",
                     help="the commit to record when OUT is not built from a git tree")
     ap.add_argument("--publish", action="store_true")
+    ap.add_argument("--check", action="store_true",
+                    help="exit 3 when a speed target is missed (make bench-check)")
     a = ap.parse_args()
     global COMMIT
     COMMIT = a.commit
@@ -280,6 +419,8 @@ def main():
         if subprocess.run(pcmd, env=env).returncode == 0 and os.path.exists(py_csv):
             py_rows = read_csv(py_csv)
             for r in py_rows:
+                if "target" in r:
+                    continue  # the Python benchmark set its own targets
                 # The binding's calls against scipy carry the target; the
                 # per-sample Python loop is shown for information (its cost
                 # is the interpreter's, not the binding's bulk path).
@@ -317,7 +458,7 @@ def main():
         "- date: %s" % stamp,
         "- machine: %s, %d cores (%s)" % (model, cores, platform.platform()),
         "- compiler: %s (`%s`)" % (compiler, a.cc),
-        "- flags: benchmark and its plain baselines `%s`; libzerotwo as %s builds it, "
+        "- flags: benchmark and its baselines `%s`; libzerotwo as %s builds it, "
         "linked statically: `%s`" % (a.cflags, a.build, a.libflags or "?"),
         "- git commit: %s" % git_commit(),
         "- command: `%s`; run time %.0f s (C benchmarks %.0f s)"
@@ -329,16 +470,21 @@ def main():
     ])
     speed_text = "\n\n".join(filter(None, [
         "## Speed (medians over repeated runs, each ratio measured in the same run)",
-        "Every repetition times the zerotwo call and its baseline back to back; "
-        "the ratio is median(zerotwo) / median(baseline), with the range of the "
-        "per-repetition ratios beside it.",
+        "Every repetition times the zerotwo call and its baseline back to back "
+        "(odd repetitions baseline first); the ratio is median(zerotwo) / "
+        "median(baseline), with the quartiles and the range of the "
+        "per-repetition ratios beside it.  A target is met when the upper "
+        "quartile of the per-repetition ratios is within it: three "
+        "repetitions in four at least that fast, not only the median.",
+        PEER_NOTE,
         speed_table(speed, a.quick),
         "Python binding against `scipy.stats.qmc.Sobol` (bench/bench_python.py; "
         "wall clock, `time.perf_counter`; the `_per_call` row, a Python loop of "
         "per-sample calls, is shown for information):" if py_rows or py_note else "",
         speed_table(py_rows, a.quick) if py_rows else py_note,
     ]))
-    acc_text = "## Accuracy targets\n\n" + accuracy_targets(err, slopes)
+    acc_table, acc_rows = accuracy_targets(err, slopes)
+    acc_text = "## Accuracy targets\n\n" + acc_table
     err_text = ("## Error against N\n\nns/sample is the time to generate a sample's "
                 "points and evaluate the integrand (for (c): render), divided by N, "
                 "from the same run.  (c) is the mean over pixels of the squared "
@@ -349,14 +495,16 @@ def main():
                 "`zt_sampler_clone(proto, r)` in PBRT3 mode, whose `zt_start_pixel` "
                 "fills all 4 sampled dimensions (12 values per sample) although one "
                 "2D dimension is used: that is in its ns/sample.\n\n" + error_tables(err, slopes))
-    report = "\n\n".join([head, "![RMSE against time per estimate](error-vs-time.png)",
-                          acc_text, speed_text, err_text]) + "\n"
+    verdict = verdict_line(list(speed) + list(py_rows), a.quick)
+    report = "\n\n".join(filter(None, [
+        head, "![RMSE against time per estimate](error-vs-time.png)",
+        acc_text, speed_text, "Verdict: " + verdict + ".", other_tables(a.out),
+        err_text])) + "\n"
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write(report)
     key = key_table(err, slopes, speed, py_rows, stamp, model, cores, git_commit())
     with open(os.path.join(a.out, "key-table.md"), "w") as f:
         f.write(key)
-    print("\n" + "\n\n".join([head, acc_text, speed_text, err_text]) + "\n")
     print("report: wrote %s, %s and the CSV files in %s" %
           (os.path.join(a.out, "report.md"), png, a.out))
     if a.publish:
@@ -373,9 +521,14 @@ def main():
                 f.write(text)
         print("report: copied to bench/report.md and bench/error-vs-time.png; "
               "key table into bench/README.md")
+    # The summary last, the verdict its last line.
+    print("\n" + terminal_summary(head, acc_rows, speed, py_rows, a.quick, a.out),
+          flush=True)
     if failed:
         print("report: FAILED: " + ", ".join(failed), file=sys.stderr)
         return 1
+    if a.check and targets_met(list(speed) + list(py_rows))[1]:
+        return 3
     return 0
 
 

@@ -1,47 +1,84 @@
 /* speed_pbrt3.c - the speed rows of PBRT3 mode and of the stateless
- * Gray-code fill, against pbrt-v3's code written plainly (pbrt3_plain.h)
- * and PCG32. */
+ * Gray-code fill, against pbrt-v3's StartPixel at pbrt-v3's speed
+ * (pbrt3_peer.h) and PCG32. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "speed.h"
 
-/* The first pixel of a fresh PBRT3 sampler must equal the plain one's:
- * the two sides do the same work.  Returns 0 when they agree. */
-static int same_first_pixel(zt_sampler *s, plain_owned *o)
+/* A PBRT3 sampler: spp, dims sampled dimensions, n1 1D arrays of size1,
+ * n2 2D arrays of size2; NULL on failure. */
+static zt_sampler *make_pbrt3(int spp, int dims, int n1, int size1, int n2, int size2)
 {
-    zt_float2 *v = (zt_float2 *)malloc((size_t)o->p.spp * sizeof *v);
-    uint32_t i;
-    int bad = 0;
-    if (!v)
+    zt_sampler *s = make_sampler(ZT_MODE_PBRT3, spp, dims, n2, size2);
+    int i;
+    for (i = 0; s && i < n1; ++i)
+        if (zt_request_1d_array(s, size1) != ZT_OK) {
+            zt_sampler_destroy(s);
+            s = NULL;
+        }
+    return s;
+}
+
+static int same_bits(float a, float b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+/* The first pixel of a fresh PBRT3 sampler must equal the peer's, every
+ * value of every table: the two sides do the same work.  Returns 0 when
+ * they agree. */
+static int same_first_pixel(zt_sampler *s, peer_owned *o)
+{
+    const peer_sampler *p = &o->p;
+    int k, d, i, e, bad = 0;
+    if (zt_start_pixel(s, 0, 0) != ZT_OK)
         return 1;
-    if (zt_start_pixel(s, 0, 0) != ZT_OK || zt_pixel_2d(s, 0, v) != ZT_OK)
-        bad = 1;
-    plain_start_pixel(&o->p);
-    for (i = 0; !bad && i < o->p.spp; ++i)
-        if (memcmp(&v[i].x, &o->p.s2d[2 * i], sizeof(float)) ||
-            memcmp(&v[i].y, &o->p.s2d[2 * i + 1], sizeof(float)))
-            bad = 1;
-    free(v);
+    peer_start_pixel(&o->p);
+    for (k = 0; k < p->spp; ++k) {
+        for (d = 0; d < p->dims; ++d) {
+            zt_float2 v;
+            bad |= !same_bits(zt_get_1d(s), p->s1d[d][k]);
+            v = zt_get_2d(s);
+            bad |= !same_bits(v.x, p->s2d[d][k].x) || !same_bits(v.y, p->s2d[d][k].y);
+        }
+        for (i = 0; i < p->n1; ++i) {
+            const float *a = zt_get_1d_array(s, p->size1[i]);
+            for (e = 0; a && e < p->size1[i]; ++e)
+                bad |= !same_bits(a[e], p->a1d[i][k * p->size1[i] + e]);
+            bad |= !a;
+        }
+        for (i = 0; i < p->n2; ++i) {
+            const zt_float2 *a = zt_get_2d_array(s, p->size2[i]);
+            for (e = 0; a && e < p->size2[i]; ++e) {
+                const peer_point2f *w = &p->a2d[i][k * p->size2[i] + e];
+                bad |= !same_bits(a[e].x, w->x) || !same_bits(a[e].y, w->y);
+            }
+            bad |= !a;
+        }
+        zt_start_next_sample(s);
+    }
     return bad;
 }
 
+/* One row: zt_start_pixel against the peer's StartPixel, `pixels` pixels
+ * per repetition, target 0.8. */
 static int start_pixel_case(const bench_config *cfg, FILE *csv, const char *name,
-                            uint32_t spp, uint32_t dims, uint32_t n2,
-                            uint32_t size2, int pixels)
+                            int spp, int dims, int n1, int size1, int n2,
+                            int size2, int pixels)
 {
-    plain_owned o;
-    zt_sampler *s = make_sampler(ZT_MODE_PBRT3, spp, (int)dims, (int)n2, (int32_t)size2);
+    peer_owned o;
+    zt_sampler *s = make_pbrt3(spp, dims, n1, size1, n2, size2);
     measure m;
     int r, i, fail = 0;
     m.zt = (double *)malloc((size_t)cfg->speed_reps * sizeof(double));
     m.base = (double *)malloc((size_t)cfg->speed_reps * sizeof(double));
-    if (!s || plain_make(&o, spp, dims, n2, size2) || !m.zt || !m.base) {
+    if (!s || peer_make(&o, spp, dims, n1, size1, n2, size2) || !m.zt || !m.base) {
         fprintf(stderr, "bench: %s: setup failed\n", name);
         return 1;
     }
     if (same_first_pixel(s, &o)) {
-        fprintf(stderr, "bench: %s: zt_start_pixel and the plain StartPixel differ\n", name);
+        fprintf(stderr, "bench: %s: zt_start_pixel and the peer's StartPixel differ\n", name);
         fail = 1;
     }
     m.name = name;
@@ -59,18 +96,20 @@ static int start_pixel_case(const bench_config *cfg, FILE *csv, const char *name
                 m.zt[r] = bench_now() - t0;
             } else {
                 for (i = 0; i < pixels; ++i)
-                    plain_start_pixel(&o.p);
+                    peer_start_pixel(&o.p);
                 m.base[r] = bench_now() - t0;
             }
         }
-        bench_sink += o.p.s2d[r % (2 * spp)] + o.p.s1d[r % spp];
+        bench_sink += o.p.s2d[r % dims][r % spp].x + o.p.s1d[r % dims][r % spp];
+        if (n1)
+            bench_sink += o.p.a1d[n1 - 1][r % (spp * size1)];
         if (n2)
-            bench_sink += o.p.a2d[n2 - 1][r % (2 * spp * size2)];
+            bench_sink += o.p.a2d[n2 - 1][r % (spp * size2)].y;
     }
     write_row(csv, &m, cfg->speed_reps);
     free(m.zt);
     free(m.base);
-    plain_free(&o);
+    peer_free(&o);
     zt_sampler_destroy(s);
     return fail;
 }
@@ -116,11 +155,15 @@ static int fill_case(const bench_config *cfg, FILE *csv)
 
 int speed_pbrt3(const bench_config *cfg, FILE *csv)
 {
-    int fail = 0;
+    int fail = 0, q = cfg->quick;
     fail |= fill_case(cfg, csv);
-    fail |= start_pixel_case(cfg, csv, "start_pixel_spp16_5dims", 16, 5, 0, 0,
-                             cfg->quick ? 256 : 1024);
-    fail |= start_pixel_case(cfg, csv, "start_pixel_spp1024_2x64", 1024, 4, 2, 64,
+    fail |= start_pixel_case(cfg, csv, "start_pixel_spp16_5dims", 16, 5, 0, 0, 0, 0,
+                             q ? 256 : 1024);
+    fail |= start_pixel_case(cfg, csv, "start_pixel_spp64_4dims", 64, 4, 0, 0, 0, 0,
+                             q ? 64 : 256);
+    fail |= start_pixel_case(cfg, csv, "start_pixel_spp16_arrays_1d2_2d2", 16, 4, 1, 2,
+                             1, 2, q ? 128 : 512);
+    fail |= start_pixel_case(cfg, csv, "start_pixel_spp1024_2x64", 1024, 4, 0, 0, 2, 64,
                              1);
     return fail;
 }
