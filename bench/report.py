@@ -510,17 +510,20 @@ def main():
     if a.publish:
         shutil.copyfile(os.path.join(a.out, "report.md"), os.path.join(HERE, "report.md"))
         shutil.copyfile(png, os.path.join(HERE, "error-vs-time.png"))
-        readme = os.path.join(HERE, "README.md")
-        with open(readme) as f:
-            text = f.read()
-        begin, end = "<!-- key-table -->\n", "<!-- /key-table -->"
-        if begin in text and end in text:
-            text = (text[:text.index(begin) + len(begin)] + key
-                    + text[text.index(end):])
-            with open(readme, "w") as f:
-                f.write(text)
+        # The key table lives in bench/README.md and in the top README.
+        done = []
+        for readme in (os.path.join(HERE, "README.md"), os.path.join(ROOT, "README.md")):
+            with open(readme) as f:
+                text = f.read()
+            begin, end = "<!-- key-table -->\n", "<!-- /key-table -->"
+            if begin in text and end in text:
+                text = (text[:text.index(begin) + len(begin)] + key
+                        + text[text.index(end):])
+                with open(readme, "w") as f:
+                    f.write(text)
+                done.append(os.path.relpath(readme, ROOT))
         print("report: copied to bench/report.md and bench/error-vs-time.png; "
-              "key table into bench/README.md")
+              "key table into %s" % (", ".join(done) or "no README (no markers)"))
     # The summary last, the verdict its last line.
     print("\n" + terminal_summary(head, acc_rows, speed, py_rows, a.quick, a.out),
           flush=True)
