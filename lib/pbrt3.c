@@ -123,43 +123,64 @@ ZT_DEFINE_SHUFFLE(shuffle_2d, zt_float2)
 
 /* Shuffle(samp, spp, n), the outer shuffle of an array: blocks of n
  * elements, `bytes` bytes each (8 for a 1D array of 2, else a multiple of
- * 16), move as 8- or 16-byte words; a block of 16 bytes is one word. */
-typedef struct zt_word16 {
-    uint64_t w[2];
-} zt_word16;
-
-static void swap_words(zt_word16 *x, zt_word16 *y, size_t words)
+ * 16).  The blocks hold floats: they move as raw bytes through memcpy (no
+ * other type touches them), 8 or 16 bytes per move, which compile to
+ * plain loads and stores. */
+static inline void swap8(unsigned char *x, unsigned char *y)
 {
-    size_t k;
-    for (k = 0; k < words; ++k) {
-        zt_word16 t = x[k];
-        x[k] = y[k];
-        y[k] = t;
-    }
+    unsigned char t[8];
+    memcpy(t, x, 8);
+    memcpy(x, y, 8);
+    memcpy(y, t, 8);
 }
+
+static inline void swap16(unsigned char *x, unsigned char *y)
+{
+    unsigned char t[16];
+    memcpy(t, x, 16);
+    memcpy(x, y, 16);
+    memcpy(y, t, 16);
+}
+
+/* The loop of Shuffle(samp, spp, n) with SWAP(x, y) moving one block
+ * (bounds past the table first, as in ZT_SHUFFLE_LOOP). */
+#define ZT_BLOCK_SHUFFLE(SWAP)                                              \
+    do {                                                                    \
+        unsigned char *p_ = a, *q_;                                         \
+        uint32_t b_ = p->spp;                                               \
+        for (; b_ >= n_magic && b_ > 1u; --b_, p_ += bytes) {               \
+            q_ = p_ + bytes * zt_draw_bounded_div(&s, inc, b_);             \
+            if (q_ != p_)                                                   \
+                SWAP(p_, q_);                                               \
+        }                                                                   \
+        for (; b_ > 1u; --b_, p_ += bytes) {                                \
+            q_ = p_ + bytes * zt_draw_bounded(&s, inc, b_, magic[b_]);      \
+            if (q_ != p_)                                                   \
+                SWAP(p_, q_);                                               \
+        }                                                                   \
+        (void)zt_draw(&s, inc);                                             \
+    } while (0)
+
+#define ZT_SWAP_WORDS16(x, y)                                               \
+    do {                                                                    \
+        size_t k_;                                                          \
+        for (k_ = 0; k_ < bytes; k_ += 16)                                  \
+            swap16((x) + k_, (y) + k_);                                     \
+    } while (0)
 
 static void shuffle_blocks(const pbrt3_data *p, uint64_t *state, void *samp,
                            size_t bytes)
 {
     const uint64_t inc = p->rng.inc, *magic = p->magic;
     const uint32_t n_magic = p->n_magic;
+    unsigned char *a = (unsigned char *)samp;
     uint64_t s = *state;
-    if (bytes == 8) {
-        ZT_SHUFFLE_LOOP(uint64_t, (uint64_t *)samp, p->spp);
-    } else if (bytes == 16) {
-        ZT_SHUFFLE_LOOP(zt_word16, (zt_word16 *)samp, p->spp);
-    } else {
-        zt_word16 *a = (zt_word16 *)samp;
-        size_t words = bytes / 16;
-        uint32_t b, i = 0;
-        for (b = p->spp; b > 1u; --b, ++i) {
-            uint32_t j = i + (b >= n_magic ? zt_draw_bounded_div(&s, inc, b)
-                                           : zt_draw_bounded(&s, inc, b, magic[b]));
-            if (j != i)
-                swap_words(a + (size_t)i * words, a + (size_t)j * words, words);
-        }
-        (void)zt_draw(&s, inc);
-    }
+    if (bytes == 8)
+        ZT_BLOCK_SHUFFLE(swap8);
+    else if (bytes == 16)
+        ZT_BLOCK_SHUFFLE(swap16);
+    else
+        ZT_BLOCK_SHUFFLE(ZT_SWAP_WORDS16);
     *state = s;
 }
 
