@@ -6,7 +6,19 @@
  * scramble(s), fills n*spp values with the Gray-code loop, shuffles each
  * sample's n values, then shuffles the spp blocks of n.  The RNG stream
  * runs across pixels.  What differs from pbrt-v3 is only how the same
- * draws are computed (stream.h) and that errors are returned, not aborts.
+ * draws and values are computed, and that errors are returned, not
+ * aborts.  How (each measured: bench/README.md, the commit messages):
+ *   - the generator's state lives in a local of each loop, not behind a
+ *     pointer, and every draw is made where it is used (no buffer);
+ *   - a bounded draw divides by nothing (stream.h: a precomputed
+ *     reciprocal per bound, the rejection test one compare);
+ *   - the spp one-element inner shuffles of a sampled dimension are one
+ *     jump of the generator (p->skip), the last draw of every shuffle a
+ *     bare step;
+ *   - shuffles are written per shape: floats, 2D points as one 8-byte
+ *     move, the inner shuffles of an array as one loop (n = 2: r & 1),
+ *     blocks as 8- or 16-byte moves;
+ *   - the Gray-code fill works on blocks of 16 points (graycode.c).
  */
 #include <stdlib.h>
 #include <string.h>
