@@ -1,8 +1,12 @@
 /* pbrt3_plain.h - a straightforward C rendition of pbrt-v3's
  * ZeroTwoSequenceSampler::StartPixel (sampler.cpp, lowdiscrepancy.h):
- * serial PCG32, a division per bounded draw, the Gray-code loop.  It is
- * the baseline the benchmark times zt_start_pixel against, and an
- * independent reference the tests compare PBRT3 mode with. */
+ * serial PCG32, the divisions of each bounded draw, the Gray-code loop.
+ * It is the independent bit-exact reference the tests compare PBRT3 mode
+ * with (tests/test_pbrt3.c), and the PCG32 of the tests and of the PIXEL
+ * rows' baselines.  Written for clarity, it is not pbrt-v3's speed: its
+ * trailing-zero count is a shift loop and a 2D point is swapped as two
+ * floats (measured 0-34% slower than pbrt-v3 at -O3, bench/README.md).
+ * The PBRT3 speed rows time against pbrt3_peer.h instead. */
 #ifndef ZT_PBRT3_PLAIN_H
 #define ZT_PBRT3_PLAIN_H
 
