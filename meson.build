@@ -11,7 +11,7 @@
 # top-level build gets -Werror from the `strict` option instead and
 # always builds both libraries (the same install tree as make install).
 project('zerotwo', 'c',
-  version : '1.0.0',
+  version : '1.1.0',
   license : 'MIT',
   meson_version : '>= 0.61',
   default_options : ['c_std=c99', 'warning_level=3',
@@ -35,7 +35,7 @@ map = files('lib/zerotwo.map')
 # Every lib/*.c (the Makefile takes them by wildcard): add new files here.
 lib_src = files(
   'lib/graycode.c', 'lib/kernel.c', 'lib/options.c', 'lib/pbrt3.c', 'lib/pcg32.c',
-  'lib/pixel.c', 'lib/sampler.c', 'lib/status.c', 'lib/stream.c')
+  'lib/pixel.c', 'lib/sample.c', 'lib/sampler.c', 'lib/status.c', 'lib/stream.c')
 
 # The objects, compiled once (PIC, internal functions hidden), as an
 # archive that is never installed: the tests, tools and benchmark link it
