@@ -17,12 +17,17 @@
  * throws changed nothing, as in C.  error::status() is the zt_status,
  * error::code() a std::error_code of zt::category(), which compares
  * equal to the zt::errc values (e.code() == zt::errc::too_large).
- * The per-sample calls never throw and cost what the C calls cost (they
- * are inline forwarders, noexcept): get_1d, get_2d, get_1d_array,
- * get_2d_array, start_next_sample, set_sample_number.  They answer as in
- * C (0, {0, 0}, an empty span whose data() is nullptr, false) and
- * last_error() says why.  Exceptions are required: without them use
- * zerotwo.h (sampler::get() gives the C handle).
+ * The per-sample calls never throw and cost what the C calls cost: get_1d,
+ * get_2d, get_1d_array, get_2d_array, start_next_sample,
+ * set_sample_number, sample_number are inline forwarders (a load of the
+ * handle and a tail call; tests/cxx/check_hpp.sh reads the object code).
+ * They answer as in C (0, {0, 0}, an empty span whose data() is nullptr,
+ * false) and last_error() says why.  They, and the other calls that
+ * return no status, are not declared noexcept although they cannot
+ * throw: the C declarations have no exception specification, so a
+ * noexcept wrapper would have to keep a frame (no tail call) to call
+ * std::terminate should one throw.  Exceptions are required: without
+ * them use zerotwo.h (sampler::get() gives the C handle).
  *
  * The handle.  zt::sampler owns one zt_sampler: move-only (a moved-from
  * sampler is empty, and every call on an empty one fails with
@@ -192,9 +197,9 @@ private:
 /* -------------------------------------------------------------- version */
 
 /* The linked library's version (compare with ZT_VERSION_NUMBER). */
-inline unsigned version() noexcept { return zt_version(); }
-inline const char *version_string() noexcept { return zt_version_string(); }
-inline const char *status_string(zt_status s) noexcept { return zt_status_string(s); }
+inline unsigned version() { return zt_version(); }
+inline const char *version_string() { return zt_version_string(); }
+inline const char *status_string(zt_status s) { return zt_status_string(s); }
 
 /* -------------------------------------------------------------- options */
 
@@ -202,7 +207,7 @@ inline const char *status_string(zt_status s) noexcept { return zt_status_string
  * as in C (o.mode = ZT_MODE_PBRT3; o.flags |= ZT_FLAG_EXACT_SPP; ...). */
 class options : public zt_options {
 public:
-    options() noexcept : zt_options() { zt_options_init(this); }
+    options() : zt_options() { zt_options_init(this); }
 };
 
 /* -------------------------------------------------------------- sampler */
@@ -252,11 +257,11 @@ public:
     explicit operator bool() const noexcept { return h_ != nullptr; }
 
     /* The status of the latest non-const call (no error after a success). */
-    std::error_code last_error() const noexcept { return status_code(zt_sampler_last_error(h_)); }
+    std::error_code last_error() const { return status_code(zt_sampler_last_error(h_)); }
     /* After rounding; -1 when empty. */
-    std::int64_t samples_per_pixel() const noexcept { return zt_samples_per_pixel(h_); }
+    std::int64_t samples_per_pixel() const { return zt_samples_per_pixel(h_); }
     /* Smallest power of two >= n (0 for 0, -1 out of range). */
-    static std::int32_t round_count(std::int32_t n) noexcept { return zt_round_count(nullptr, n); }
+    static std::int32_t round_count(std::int32_t n) { return zt_round_count(nullptr, n); }
 
     /* Before the first start_pixel; n a power of two (round_count). */
     void request_1d_array(std::int32_t n) { detail::check(zt_request_1d_array(h_, n)); }
@@ -264,20 +269,20 @@ public:
 
     void start_pixel(std::int32_t x, std::int32_t y) { detail::check(zt_start_pixel(h_, x, y)); }
     /* true while samples remain. */
-    bool start_next_sample() noexcept { return zt_start_next_sample(h_) != 0; }
+    bool start_next_sample() { return zt_start_next_sample(h_) != 0; }
     /* true if index < spp. */
-    bool set_sample_number(std::int64_t index) noexcept { return zt_set_sample_number(h_, index) != 0; }
+    bool set_sample_number(std::int64_t index) { return zt_set_sample_number(h_, index) != 0; }
 
-    float get_1d() noexcept { return zt_get_1d(h_); }
-    float2 get_2d() noexcept { return zt_get_2d(h_); }
+    float get_1d() { return zt_get_1d(h_); }
+    float2 get_2d() { return zt_get_2d(h_); }
     /* The next requested array (n values); empty with data() == nullptr
      * on failure (none left, or another size: last_error()). */
-    span<const float> get_1d_array(std::int32_t n) noexcept
+    span<const float> get_1d_array(std::int32_t n)
     {
         const float *p = zt_get_1d_array(h_, n);
         return p ? span<const float>(p, static_cast<std::size_t>(n)) : span<const float>();
     }
-    span<const float2> get_2d_array(std::int32_t n) noexcept
+    span<const float2> get_2d_array(std::int32_t n)
     {
         const float2 *p = zt_get_2d_array(h_, n);
         return p ? span<const float2>(p, static_cast<std::size_t>(n)) : span<const float2>();
@@ -329,7 +334,7 @@ public:
                                         dim.data(), out.data()));
     }
     /* The current sample index; -1 before the first start_pixel. */
-    std::int64_t sample_number() const noexcept { return zt_sample_number(h_); }
+    std::int64_t sample_number() const { return zt_sample_number(h_); }
 
 private:
     struct adopt_tag {};
