@@ -107,6 +107,7 @@ if not top_level
 endif
 
 cmake_conf = configuration_data({
+  'PREFIX' : prefix,
   'VERSION' : meson.project_version(),
   'SOVERSION' : '1',
   'LIBDIR' : libdir,
