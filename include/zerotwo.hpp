@@ -17,11 +17,12 @@
  * throws changed nothing, as in C.  error::status() is the zt_status,
  * error::code() a std::error_code of zt::category(), which compares
  * equal to the zt::errc values (e.code() == zt::errc::too_large).
- * The per-sample calls never throw and cost what the C calls cost: get_1d,
- * get_2d, get_1d_array, get_2d_array, start_next_sample,
- * set_sample_number, sample_number are inline forwarders (a load of the
- * handle and a tail call; tests/cxx/check_hpp.sh reads the object code).
- * They answer as in C (0, {0, 0}, an empty span whose data() is nullptr,
+ * The per-sample calls never throw and cost what the C calls cost: they
+ * are inline forwarders.  get_1d, get_2d and sample_number compile to a
+ * load of the handle and a tail call to the C function; get_1d_array and
+ * get_2d_array add the span's size, start_next_sample and
+ * set_sample_number the int-to-bool test (tests/cxx/check_hpp.sh reads
+ * the object code of g++ and clang++ -O2).  They answer as in C (0, {0, 0}, an empty span whose data() is nullptr,
  * false) and last_error() says why.  They, and the other calls that
  * return no status, are not declared noexcept although they cannot
  * throw: the C declarations have no exception specification, so a

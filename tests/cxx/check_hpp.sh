@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/cxx/check_hpp.sh OUTDIR ROOT LIBDIR [CXX...] - zerotwo.hpp with
 # each C++ compiler (default: g++ clang++; a missing one is reported and
-# skipped, at least one must be there):
+# skipped, at least one must be there), after checking that it calls every
+# function of ROOT/lib/zerotwo.map (a new C function needs its wrapper):
 #  1. tests/cxx/test_zerotwo_hpp.cpp built as C++11 and as C++17 with
 #     -Wall -Wextra -Wpedantic -Werror against ROOT/include, linked with
 #     the shared library in LIBDIR, run;
@@ -17,6 +18,17 @@ shift 3
 [ $# -gt 0 ] || set -- g++ clang++
 mkdir -p "$out" || exit 2
 fail=0 ran=0
+
+missing=""
+for f in $(sh "$root/abi/map_symbols.sh" "$root/lib/zerotwo.map"); do
+    grep -q "[^A-Za-z0-9_]$f(" "$root/include/zerotwo.hpp" || missing="$missing $f"
+done
+if [ -n "$missing" ]; then
+    echo "FAIL: include/zerotwo.hpp does not call$missing (lib/zerotwo.map exports them)"
+    fail=1
+else
+    echo "zerotwo.hpp calls each of the $(sh "$root/abi/map_symbols.sh" "$root/lib/zerotwo.map" | wc -l) functions of lib/zerotwo.map"
+fi
 
 inline_check() { # name object
     objdump -dr -C --no-show-raw-insn "$2" | awk -v who="$1" '
