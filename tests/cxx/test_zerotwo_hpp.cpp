@@ -254,8 +254,27 @@ void test_sample_queries()
                      zt::span<const std::int64_t>(), zt::span<const std::int32_t>(),
                      zt::span<zt::float2>());
 
+    // ZT_FLAG_BLUE_NOISE (1.1): the C constant in zt::options.flags.
+    zt::options b = options_spp(16, 5);
+    b.flags |= ZT_FLAG_BLUE_NOISE;
+    zt::sampler blue(b);
+    zt_sampler *cb = nullptr;
+    CHECK_STATUS(zt_sampler_create(&b, &cb), ZT_OK);
+    blue.start_pixel(6, 1);
+    zt_start_pixel(cb, 6, 1);
+    CHECK(same(blue.get_2d(), zt_get_2d(cb)) && same(blue.sample_1d(6, 1, 3, 2), [&] {
+              float f = -1;
+              zt_sample_1d(cb, 6, 1, 3, 2, &f);
+              return f;
+          }()),
+          "blue-noise sampler: the C values");
+    zt_sampler_destroy(cb);
+
     zt::options o;
     o.mode = ZT_MODE_PBRT3;
+    o.flags = ZT_FLAG_BLUE_NOISE;
+    expect_error([&] { zt::sampler s2(o); }, ZT_ERR_UNSUPPORTED, "PBRT3 with ZT_FLAG_BLUE_NOISE");
+    o.flags = 0;
     zt::sampler p(o);
     p.start_pixel(0, 0);
     expect_error([&] { p.sample_1d(0, 0, 0, 0); }, ZT_ERR_UNSUPPORTED, "sample_1d in PBRT3 mode");
