@@ -1,8 +1,9 @@
 // inline_gets.cpp - compiled at -O2 by tests/cxx/check_hpp.sh, which reads
-// the object code: each wrapper below must call nothing but the C
-// function it forwards to, in a handful of instructions (a load of the
-// handle and a tail call): the per-sample calls of zerotwo.hpp cost what
-// the C calls cost.
+// the object code: each hpp_NAME below may call nothing but zt_NAME;
+// hpp_get_1d, hpp_get_2d and hpp_sample_number must be a load of the
+// handle and a tail call, the others one call in a few instructions (the
+// span's size, the int-to-bool test): the per-sample calls of
+// zerotwo.hpp cost what the C calls cost.
 #include <zerotwo.hpp>
 
 float hpp_get_1d(zt::sampler &s) { return s.get_1d(); }
