@@ -16,7 +16,7 @@ test)  apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools 
 demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev" ;;
 bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev"
        py_pkgs="numpy scipy matplotlib" ;;
-all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
+all)   apt_pkgs="$apt_pkgs cmake clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
        py_pkgs="pytest numpy scipy matplotlib" ;;
 *) echo "usage: $0 [test|demo|bench|all]" >&2; exit 2 ;;
 esac

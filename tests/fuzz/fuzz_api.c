@@ -355,7 +355,7 @@ static unsigned options_verdict(const zt_options *full, uint32_t size,
         bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
     if (e.scramble < -1 || e.scramble > 2)
         bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
-    if ((e.flags & ~7u) || e.reserved)
+    if ((e.flags & ~15u) || e.reserved) /* 1.1: ZT_FLAG_BLUE_NOISE = 8 */
         bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
     if (e.mode == ZT_MODE_PBRT3 && e.sampled_dimensions < 0)
         bad |= BIT(ZT_ERR_INVALID_ARGUMENT);
@@ -375,7 +375,8 @@ static unsigned options_verdict(const zt_options *full, uint32_t size,
         spp = r;
     }
     if (e.mode == ZT_MODE_PBRT3 &&
-        ((e.scramble != ZT_SCRAMBLE_DEFAULT && e.scramble != ZT_SCRAMBLE_XOR) || e.seed))
+        ((e.scramble != ZT_SCRAMBLE_DEFAULT && e.scramble != ZT_SCRAMBLE_XOR) || e.seed ||
+         (e.flags & ZT_FLAG_BLUE_NOISE)))
         bad |= BIT(ZT_ERR_UNSUPPORTED);
     memset(out, 0, sizeof *out);
     out->mode = e.mode;
