@@ -12,6 +12,11 @@ foreach t : c_tests
   test(t, exe, timeout : 300)
 endforeach
 
+pixel_golden = executable('pixel_golden', 'pixel_golden.c',
+  dependencies : zerotwo_static_dep)
+test('pixel-golden', find_program('sh'),
+  args : [files('check_vector.sh'), pixel_golden, files('vectors/pixel/golden.txt')])
+
 pbrt3_stream = executable('pbrt3_stream', 'pbrt3_stream.c',
   dependencies : zerotwo_static_dep)
 sh = find_program('sh')

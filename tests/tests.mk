@@ -5,17 +5,19 @@
 TEST_SRC   := $(wildcard tests/test_*.c)
 TEST_BIN   := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
 TEST_DRV   := $(B)/tests/pbrt3_stream
+GOLDEN_DRV := $(B)/tests/pixel_golden
 VECTORS    := $(sort $(wildcard tests/vectors/pbrt3/*.txt))
 TEST_HDR   := tests/check.h
 
 $(B)/tests/%: tests/%.c $(STATIC) $(TEST_HDR) | $(B)/tests
 	$(CC) $(ZT_CFLAGS) -Ilib $< -o $@ $(STATIC) -lm $(ZT_LDFLAGS)
 
-C_TESTS := $(TEST_BIN) $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(TEST_DRV) $(v)")
+C_TESTS := $(TEST_BIN) $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(TEST_DRV) $(v)") \
+           "sh tests/check_vector.sh $(GOLDEN_DRV) tests/vectors/pixel/golden.txt"
 
-CHECK_DEPS  += $(TEST_BIN) $(TEST_DRV)
+CHECK_DEPS  += $(TEST_BIN) $(TEST_DRV) $(GOLDEN_DRV)
 CHECK_TESTS += $(C_TESTS)
 
 .PHONY: check-c
-check-c: $(TEST_BIN) $(TEST_DRV)
+check-c: $(TEST_BIN) $(TEST_DRV) $(GOLDEN_DRV)
 	@sh tests/runner.sh $(C_TESTS)

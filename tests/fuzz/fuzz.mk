@@ -71,8 +71,11 @@ $(VG_DRV): $(TEST_DRV) tests/fuzz/fuzz.mk
 	printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' "$(abspath $(TEST_DRV))" > $@
 	chmod +x $@
 
-# The same programs as tests/tests.mk's C_TESTS, each run by valgrind.
-VG_TESTS := $(foreach t,$(TEST_BIN),"$(VALGRIND) $(t)") \
+# The same programs as tests/tests.mk's C_TESTS, each run by valgrind, but
+# test_shuffle: a statistics test (~2 s of arithmetic, minutes under
+# valgrind) whose memory use is the other tests' (zt_pixel_2d into a
+# buffer).
+VG_TESTS := $(foreach t,$(filter-out $(B)/tests/test_shuffle,$(TEST_BIN)),"$(VALGRIND) $(t)") \
   $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(VG_DRV) $(v)") \
   "$(VALGRIND) $(FUZZ_REPLAY) $(FUZZ_CORPUS)/*"
 
