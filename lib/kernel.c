@@ -32,23 +32,23 @@ void zt_fill_2d_split_scalar(const zt_pattern *p, uint32_t base, uint32_t n, flo
     }
 }
 
-void zt_fill_dims_1d_scalar(const zt_dims *p, uint32_t q, float *out)
+void zt_fill_dims_1d_scalar(const zt_dims *p, uint32_t q, float *out, size_t stride)
 {
     unsigned d;
     for (d = 0; d < 8; ++d) {
         zt_pattern pat = zt_dims_pattern(p, d);
-        out[d] = zt_pattern_1d(&pat, q);
+        out[d * stride] = zt_pattern_1d(&pat, q);
     }
 }
 
-void zt_fill_dims_2d_scalar(const zt_dims *p, uint32_t q, float *xs, float *ys)
+void zt_fill_dims_2d_scalar(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride)
 {
     unsigned d;
     for (d = 0; d < 8; ++d) {
         zt_pattern pat = zt_dims_pattern(p, d);
         zt_float2 v = zt_pattern_2d(&pat, q);
-        xs[d] = v.x;
-        ys[d] = v.y;
+        xs[d * stride] = v.x;
+        ys[d * stride] = v.y;
     }
 }
 
@@ -96,6 +96,45 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
 #define ZT_TARGET_AVX2 __attribute__((target("avx2")))
 #define V __m256i
 
+/* The uniform vector constants, loaded from memory.  (GCC builds a
+ * _mm256_set1_epi32 of a constant with three instructions, mov, vmovd,
+ * vpbroadcastd, where a load, or a memory operand, is one: in the
+ * kernels below that was a third of the instructions.  The empty asm
+ * hides the table's contents from the optimiser, which would otherwise
+ * fold the loads back into constants; being the same statement
+ * everywhere, it is computed once per function.) */
+enum {
+    KC_HASH_M1, KC_HASH_M2, KC_LK_0, KC_LK_1, KC_LK_2, KC_1, KC_3, KC_7, KC_7F, KC_55, KC_33, KC_0F, KC_00FF, KC_FFFF, KC_C_LOW, KC_M_A, KC_M_B, KC_LANES, KC_COUNT
+};
+
+static const uint32_t zt_kpool[KC_COUNT][8] __attribute__((aligned(32))) = {
+    {0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du},
+    {0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu},
+    {0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau},
+    {0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u},
+    {0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u},
+    {1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u},
+    {3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u},
+    {7u, 7u, 7u, 7u, 7u, 7u, 7u, 7u},
+    {0x7fu, 0x7fu, 0x7fu, 0x7fu, 0x7fu, 0x7fu, 0x7fu, 0x7fu},
+    {0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u},
+    {0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u},
+    {0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu},
+    {0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu},
+    {0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu},
+    {ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW},
+    {ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A},
+    {ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B},
+    {0, 1, 2, 3, 4, 5, 6, 7},
+};
+
+static inline ZT_TARGET_AVX2 V kc(int i)
+{
+    const uint32_t(*p)[8] = zt_kpool;
+    __asm__("" : "+r"(p));
+    return _mm256_load_si256((const V *)(const void *)p[i]);
+}
+
 static inline ZT_TARGET_AVX2 V set1(uint32_t v)
 {
     return _mm256_set1_epi32((int)v);
@@ -106,7 +145,7 @@ static inline ZT_TARGET_AVX2 V set1(uint32_t v)
  * shuffle.  Six instructions instead of the scalar five mask rounds. */
 static inline ZT_TARGET_AVX2 V rev32x8(V v)
 {
-    const V nib = _mm256_set1_epi8(0x0f);
+    const V nib = kc(KC_0F);
     /* rev4(n) << 4 for the low nibble, rev4(n) for the high nibble */
     const V lo_tab = _mm256_setr_epi8(
         0x00, (char)0x80, 0x40, (char)0xc0, 0x20, (char)0xa0, 0x60, (char)0xe0,
@@ -125,54 +164,54 @@ static inline ZT_TARGET_AVX2 V rev32x8(V v)
     return _mm256_shuffle_epi8(r, bswap);
 }
 
-static inline ZT_TARGET_AVX2 V mul(V a, uint32_t c)
+static inline ZT_TARGET_AVX2 V mul(V a, int c)
 {
-    return _mm256_mullo_epi32(a, set1(c));
+    return _mm256_mullo_epi32(a, kc(c));
 }
 
 /* zt_hash32 on eight words. */
 static inline ZT_TARGET_AVX2 V hash32x8(V x)
 {
     x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
-    x = mul(x, 0x7feb352du);
+    x = mul(x, KC_HASH_M1);
     x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
-    x = mul(x, 0x846ca68bu);
+    x = mul(x, KC_HASH_M2);
     return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
 }
 
 /* (key >> 16) | 1, the odd multiplier of both nested hashes. */
 static inline ZT_TARGET_AVX2 V odd_of(V key)
 {
-    return _mm256_or_si256(_mm256_srli_epi32(key, 16), set1(1u));
+    return _mm256_or_si256(_mm256_srli_epi32(key, 16), kc(KC_1));
 }
 
 /* zt_owen_rev on eight words, a key per lane. */
 static inline ZT_TARGET_AVX2 V owen_rev_x8(V x, V key)
 {
-    x = _mm256_xor_si256(x, mul(x, 0x3d20adeau));
+    x = _mm256_xor_si256(x, mul(x, KC_LK_0));
     x = _mm256_add_epi32(x, key);
     x = _mm256_mullo_epi32(x, odd_of(key));
-    x = _mm256_xor_si256(x, mul(x, 0x05526c56u));
-    return _mm256_xor_si256(x, mul(x, 0x53a22864u));
+    x = _mm256_xor_si256(x, mul(x, KC_LK_1));
+    return _mm256_xor_si256(x, mul(x, KC_LK_2));
 }
 
 /* zt_nest_rev on eight words, a key per lane. */
 static inline ZT_TARGET_AVX2 V nest_rev_x8(V x, V key)
 {
     x = _mm256_add_epi32(x, key);
-    x = _mm256_xor_si256(x, mul(x, 0x3d20adeau));
+    x = _mm256_xor_si256(x, mul(x, KC_LK_0));
     x = _mm256_mullo_epi32(x, odd_of(key));
-    x = _mm256_xor_si256(x, mul(x, 0x05526c56u));
-    return _mm256_xor_si256(x, mul(x, 0x53a22864u));
+    x = _mm256_xor_si256(x, mul(x, KC_LK_1));
+    return _mm256_xor_si256(x, mul(x, KC_LK_2));
 }
 
 /* zt_sobol1_rev on eight words. */
 static inline ZT_TARGET_AVX2 V sobol1_rev_x8(V i)
 {
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 1), set1(0x55555555u)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 2), set1(0x33333333u)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 4), set1(0x0f0f0f0fu)));
-    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 8), set1(0x00ff00ffu)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 1), kc(KC_55)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 2), kc(KC_33)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 4), kc(KC_0F)));
+    i = _mm256_xor_si256(i, _mm256_and_si256(_mm256_srli_epi32(i, 8), kc(KC_00FF)));
     return _mm256_xor_si256(i, _mm256_srli_epi32(i, 16));
 }
 
@@ -181,13 +220,13 @@ static inline ZT_TARGET_AVX2 V sobol1_rev_x8(V i)
  * per-lane shift counts (vpsrlvd). */
 static inline ZT_TARGET_AVX2 V low3_perm_x8(V l, V f)
 {
-    const V one = set1(1u);
+    const V one = kc(KC_1);
     V l2 = _mm256_srli_epi32(l, 2), l21 = _mm256_srli_epi32(l, 1);
     V b2 = _mm256_and_si256(_mm256_xor_si256(l2, f), one);
     V b1 = _mm256_and_si256(
         _mm256_xor_si256(l21, _mm256_srlv_epi32(f, _mm256_add_epi32(l2, one))), one);
     V b0 = _mm256_and_si256(
-        _mm256_xor_si256(l, _mm256_srlv_epi32(f, _mm256_add_epi32(l21, set1(3u)))), one);
+        _mm256_xor_si256(l, _mm256_srlv_epi32(f, _mm256_add_epi32(l21, kc(KC_3)))), one);
     return _mm256_or_si256(_mm256_or_si256(_mm256_slli_epi32(b2, 2), _mm256_slli_epi32(b1, 1)),
                            b0);
 }
@@ -214,13 +253,13 @@ static inline ZT_TARGET_AVX2 __m256 exact_x8(V v)
 static inline ZT_TARGET_AVX2 V index_perm_x8(V g, V kp, V kl, unsigned bits)
 {
     V hi = _mm256_srli_epi32(g, 3), high = _mm256_setzero_si256();
-    V f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, kl)), set1(0x7fu));
+    V f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, kl)), kc(KC_7F));
     if (bits > 3u) {
         __m128i up = _mm_cvtsi32_si128((int)(35u - bits)); /* 32 - (bits - 3) */
         high = _mm256_srl_epi32(rev32x8(nest_rev_x8(rev32x8(_mm256_sll_epi32(hi, up)), kp)), up);
     }
     return _mm256_or_si256(_mm256_slli_epi32(high, 3),
-                           low3_perm_x8(_mm256_and_si256(g, set1(7u)), f));
+                           low3_perm_x8(_mm256_and_si256(g, kc(KC_7)), f));
 }
 
 static inline ZT_TARGET_AVX2 V loadu(const uint32_t *p)
@@ -262,10 +301,10 @@ typedef struct batch_heads {
 
 static inline ZT_TARGET_AVX2 void heads_x8(const zt_pattern *p, uint32_t hi0, batch_heads *h)
 {
-    V hi = _mm256_add_epi32(set1(hi0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    V hi = _mm256_add_epi32(set1(hi0), kc(KC_LANES));
     V high = hi, f = _mm256_setzero_si256();
     if (p->shuffle) {
-        f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, set1(p->k.low))), set1(0x7fu));
+        f = _mm256_and_si256(hash32x8(_mm256_xor_si256(hi, set1(p->k.low))), kc(KC_7F));
         high = _mm256_setzero_si256();
         if (p->bits > 3u) {
             __m128i up = _mm_cvtsi32_si128((int)(35u - p->bits)); /* 32 - (bits - 3) */
@@ -338,7 +377,7 @@ static inline ZT_TARGET_AVX2 V dims_index_x8(const zt_dims *p, uint32_t q)
     V f, high = _mm256_setzero_si256();
     if (!p->shuffle)
         return set1(g);
-    f = _mm256_and_si256(hash32x8(_mm256_xor_si256(set1(hi), loadu(p->low))), set1(0x7fu));
+    f = _mm256_and_si256(hash32x8(_mm256_xor_si256(set1(hi), loadu(p->low))), kc(KC_7F));
     if (p->bits > 3u) {
         unsigned nb = p->bits - 3u;
         high = _mm256_srl_epi32(
@@ -353,11 +392,11 @@ static inline ZT_TARGET_AVX2 V dims_index_x8(const zt_dims *p, uint32_t q)
 /* zt_spread_bits on eight words. */
 static inline ZT_TARGET_AVX2 V spread_x8(V x)
 {
-    x = _mm256_and_si256(x, set1(0xffffu));
-    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 8)), set1(0x00ff00ffu));
-    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 4)), set1(0x0f0f0f0fu));
-    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 2)), set1(0x33333333u));
-    return _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 1)), set1(0x55555555u));
+    x = _mm256_and_si256(x, kc(KC_FFFF));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 8)), kc(KC_00FF));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 4)), kc(KC_0F));
+    x = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 2)), kc(KC_33));
+    return _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 1)), kc(KC_55));
 }
 
 /* Eight int64 indices (already checked < 2^32) as 32-bit lanes. */
@@ -396,12 +435,12 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
             g = _mm256_or_si256(g, _mm256_sll_epi32(m, _mm_cvtsi32_si128((int)c->pixel_bits)));
         }
     }
-    u = hash32x8(_mm256_xor_si256(X, _mm256_xor_si256(mul(vd, ZT_KEY_M_A), set1(c->words[0]))));
-    v = hash32x8(_mm256_xor_si256(Y, _mm256_xor_si256(mul(vd, ZT_KEY_M_B), set1(c->words[1]))));
+    u = hash32x8(_mm256_xor_si256(X, _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]))));
+    v = hash32x8(_mm256_xor_si256(Y, _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]))));
     kp = hash32x8(_mm256_xor_si256(u, v));
     r.kx = hash32x8(_mm256_add_epi32(u, v));
     r.ky = want_y ? hash32x8(_mm256_sub_epi32(u, v)) : r.kx;
-    r.j = c->shuffle ? index_perm_x8(g, kp, _mm256_xor_si256(kp, set1(ZT_KEY_C_LOW)), c->bits)
+    r.j = c->shuffle ? index_perm_x8(g, kp, _mm256_xor_si256(kp, kc(KC_C_LOW)), c->bits)
                      : g;
     return r;
 }
@@ -410,12 +449,12 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
 static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, uint32_t Y,
                                           uint32_t dim0, zt_dims *out)
 {
-    V vd = _mm256_add_epi32(set1(dim0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-    V u = hash32x8(_mm256_xor_si256(set1(X), _mm256_xor_si256(mul(vd, ZT_KEY_M_A), set1(c->words[0]))));
-    V v = hash32x8(_mm256_xor_si256(set1(Y), _mm256_xor_si256(mul(vd, ZT_KEY_M_B), set1(c->words[1]))));
+    V vd = _mm256_add_epi32(set1(dim0), kc(KC_LANES));
+    V u = hash32x8(_mm256_xor_si256(set1(X), _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]))));
+    V v = hash32x8(_mm256_xor_si256(set1(Y), _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]))));
     V kp = hash32x8(_mm256_xor_si256(u, v));
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
-    _mm256_storeu_si256((V *)(void *)out->low, _mm256_xor_si256(kp, set1(ZT_KEY_C_LOW)));
+    _mm256_storeu_si256((V *)(void *)out->low, _mm256_xor_si256(kp, kc(KC_C_LOW)));
     _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(u, v)));
     _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(u, v)));
 }
@@ -593,31 +632,48 @@ int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float 
     return 1;
 }
 
-static ZT_TARGET_AVX2 void dims_1d_avx2(const zt_dims *p, uint32_t q, float *out)
+/* Eight floats to out[0], out[stride], ... (the cache's slots). */
+static inline ZT_TARGET_AVX2 void store_strided(float *out, size_t stride, __m256 v)
 {
-    store_ps(out, exact_x8(scramble_x8(p->scramble, dims_index_x8(p, q), loadu(p->x))));
+    __m128 lo = _mm256_castps256_ps128(v), hi = _mm256_extractf128_ps(v, 1);
+    _mm_store_ss(out, lo);
+    _mm_store_ss(out + stride, _mm_shuffle_ps(lo, lo, 1));
+    _mm_store_ss(out + 2 * stride, _mm_shuffle_ps(lo, lo, 2));
+    _mm_store_ss(out + 3 * stride, _mm_shuffle_ps(lo, lo, 3));
+    _mm_store_ss(out + 4 * stride, hi);
+    _mm_store_ss(out + 5 * stride, _mm_shuffle_ps(hi, hi, 1));
+    _mm_store_ss(out + 6 * stride, _mm_shuffle_ps(hi, hi, 2));
+    _mm_store_ss(out + 7 * stride, _mm_shuffle_ps(hi, hi, 3));
 }
 
-static ZT_TARGET_AVX2 void dims_2d_avx2(const zt_dims *p, uint32_t q, float *xs, float *ys)
+static ZT_TARGET_AVX2 void dims_1d_avx2(const zt_dims *p, uint32_t q, float *out, size_t stride)
+{
+    store_strided(out, stride,
+                  exact_x8(scramble_x8(p->scramble, dims_index_x8(p, q), loadu(p->x))));
+}
+
+static ZT_TARGET_AVX2 void dims_2d_avx2(const zt_dims *p, uint32_t q, float *xs, float *ys,
+                                        size_t stride)
 {
     V j = dims_index_x8(p, q);
-    store_ps(xs, exact_x8(scramble_x8(p->scramble, j, loadu(p->x))));
-    store_ps(ys, exact_x8(scramble_x8(p->scramble, sobol1_rev_x8(j), loadu(p->y))));
+    store_strided(xs, stride, exact_x8(scramble_x8(p->scramble, j, loadu(p->x))));
+    store_strided(ys, stride,
+                  exact_x8(scramble_x8(p->scramble, sobol1_rev_x8(j), loadu(p->y))));
 }
 
-int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out)
+int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out, size_t stride)
 {
     if (!have_avx2() || (p->shuffle && p->bits < 3u))
         return 0;
-    dims_1d_avx2(p, q, out);
+    dims_1d_avx2(p, q, out, stride);
     return 1;
 }
 
-int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys)
+int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride)
 {
     if (!have_avx2() || (p->shuffle && p->bits < 3u))
         return 0;
-    dims_2d_avx2(p, q, xs, ys);
+    dims_2d_avx2(p, q, xs, ys, stride);
     return 1;
 }
 
@@ -700,15 +756,15 @@ int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float 
     return 0;
 }
 
-int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out)
+int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out, size_t stride)
 {
-    (void)p, (void)q, (void)out;
+    (void)p, (void)q, (void)out, (void)stride;
     return 0;
 }
 
-int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys)
+int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride)
 {
-    (void)p, (void)q, (void)xs, (void)ys;
+    (void)p, (void)q, (void)xs, (void)ys, (void)stride;
     return 0;
 }
 
@@ -767,16 +823,16 @@ void zt_fill_2d_split(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
         zt_fill_2d_split_scalar(p, base, n, xs, ys);
 }
 
-void zt_fill_dims_1d(const zt_dims *p, uint32_t q, float *out)
+void zt_fill_dims_1d(const zt_dims *p, uint32_t q, float *out, size_t stride)
 {
-    if (!zt_fill_dims_1d_simd(p, q, out))
-        zt_fill_dims_1d_scalar(p, q, out);
+    if (!zt_fill_dims_1d_simd(p, q, out, stride))
+        zt_fill_dims_1d_scalar(p, q, out, stride);
 }
 
-void zt_fill_dims_2d(const zt_dims *p, uint32_t q, float *xs, float *ys)
+void zt_fill_dims_2d(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride)
 {
-    if (!zt_fill_dims_2d_simd(p, q, xs, ys))
-        zt_fill_dims_2d_scalar(p, q, xs, ys);
+    if (!zt_fill_dims_2d_simd(p, q, xs, ys, stride))
+        zt_fill_dims_2d_scalar(p, q, xs, ys, stride);
 }
 
 void zt_keys_dims(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0, zt_dims *out)

@@ -109,9 +109,10 @@ static inline zt_pattern zt_dims_pattern(const zt_dims *p, unsigned d)
     return pat;
 }
 
-/* out[d] = point q of lane d's pattern, for the eight lanes. */
-void zt_fill_dims_1d(const zt_dims *p, uint32_t q, float *out);
-void zt_fill_dims_2d(const zt_dims *p, uint32_t q, float *xs, float *ys);
+/* out[d * stride] = point q of lane d's pattern, for the eight lanes (the
+ * stride of the cache: one value of each of eight dimensions). */
+void zt_fill_dims_1d(const zt_dims *p, uint32_t q, float *out, size_t stride);
+void zt_fill_dims_2d(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride);
 
 /* ---------------------------------------------------------- the tests */
 
@@ -126,9 +127,9 @@ int zt_fill_1d_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *out);
 int zt_fill_2d_simd(const zt_pattern *p, uint32_t base, uint32_t n, zt_float2 *out);
 int zt_fill_2d_split_simd(const zt_pattern *p, uint32_t base, uint32_t n, float *xs,
                           float *ys);
-void zt_fill_dims_1d_scalar(const zt_dims *p, uint32_t q, float *out);
-void zt_fill_dims_2d_scalar(const zt_dims *p, uint32_t q, float *xs, float *ys);
-int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out);
-int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys);
+void zt_fill_dims_1d_scalar(const zt_dims *p, uint32_t q, float *out, size_t stride);
+void zt_fill_dims_2d_scalar(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride);
+int zt_fill_dims_1d_simd(const zt_dims *p, uint32_t q, float *out, size_t stride);
+int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys, size_t stride);
 
 #endif

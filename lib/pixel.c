@@ -249,13 +249,10 @@ static ZT_NOINLINE float pixel_get_1d(zt_sampler *s, int32_t dim)
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
         unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
-        float v[ZT_GROUP];
-        zt_fill_dims_1d(group_keys(s, 1, dim), i, v);
-        for (d = 0; d < ZT_GROUP; ++d) {
-            c->v1[g0 + d][0] = v[d];
+        zt_fill_dims_1d(group_keys(s, 1, dim), i, c->v1[g0], ZT_BLOCK);
+        for (d = 0; d < ZT_GROUP; ++d)
             s->tag1[g0 + d] = s->tag;
-        }
-        return v[dim - (int32_t)g0];
+        return c->v1[dim][0];
     }
     pat = pattern_of(s, 1, dim);
     i -= s->slot; /* the block's first sample */
@@ -276,15 +273,11 @@ static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
         unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
-        float xs[ZT_GROUP], ys[ZT_GROUP];
-        zt_fill_dims_2d(group_keys(s, 2, dim), i, xs, ys);
-        for (d = 0; d < ZT_GROUP; ++d) {
-            c->x2[g0 + d][0] = xs[d];
-            c->y2[g0 + d][0] = ys[d];
+        zt_fill_dims_2d(group_keys(s, 2, dim), i, c->x2[g0], c->y2[g0], ZT_BLOCK);
+        for (d = 0; d < ZT_GROUP; ++d)
             s->tag2[g0 + d] = s->tag;
-        }
-        v.x = xs[dim - (int32_t)g0];
-        v.y = ys[dim - (int32_t)g0];
+        v.x = c->x2[dim][0];
+        v.y = c->y2[dim][0];
         return v;
     }
     pat = pattern_of(s, 2, dim);

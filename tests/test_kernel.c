@@ -146,14 +146,22 @@ static void test_dims_and_keys(void)
         q = spp_bits ? next32() % (1u << spp_bits) : 0u;
         if (trial % 7 == 0)
             q = spp_bits ? (1u << spp_bits) - 1u : 0u;
-        zt_fill_dims_2d_scalar(&a, q, x1, y1);
-        zt_fill_dims_1d_scalar(&a, q, v1);
-        if (zt_fill_dims_2d_simd(&a, q, x2, y2))
+        zt_fill_dims_2d_scalar(&a, q, x1, y1, 1);
+        zt_fill_dims_1d_scalar(&a, q, v1, 1);
+        if (zt_fill_dims_2d_simd(&a, q, x2, y2, 1))
             bad |= memcmp(x1, x2, sizeof x1) || memcmp(y1, y2, sizeof y1);
-        if (zt_fill_dims_1d_simd(&a, q, v2))
+        if (zt_fill_dims_1d_simd(&a, q, v2, 1))
             bad |= memcmp(v1, v2, sizeof v1) != 0;
-        zt_fill_dims_2d(&a, q, x2, y2);
+        zt_fill_dims_2d(&a, q, x2, y2, 1);
         bad |= memcmp(x1, x2, sizeof x1) || memcmp(y1, y2, sizeof y1);
+        { /* strided, as into the cache */
+            float sx[8 * 3], sy[8 * 3];
+            int d;
+            zt_fill_dims_2d(&a, q, sx, sy, 3);
+            for (d = 0; d < 8; ++d)
+                bad |= float_bits(sx[3 * d]) != float_bits(x1[d]) ||
+                       float_bits(sy[3 * d]) != float_bits(y1[d]);
+        }
     }
     CHECK(!badk, "the keys of eight dimensions equal zt_keys_from's");
     CHECK(!bad, "the eight-dimension fills equal the scalar definition");
