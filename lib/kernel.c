@@ -104,7 +104,7 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
  * fold the loads back into constants; being the same statement
  * everywhere, it is computed once per function.) */
 enum {
-    KC_HASH_M1, KC_HASH_M2, KC_LK_0, KC_LK_1, KC_LK_2, KC_1, KC_3, KC_7, KC_7F, KC_55, KC_33, KC_0F, KC_00FF, KC_FFFF, KC_C_LOW, KC_M_A, KC_M_B, KC_LANES, KC_COUNT
+    KC_HASH_M1, KC_HASH_M2, KC_LK_0, KC_LK_1, KC_LK_2, KC_1, KC_3, KC_7, KC_7F, KC_55, KC_33, KC_0F, KC_00FF, KC_FFFF, KC_M_A, KC_M_B, KC_LANES, KC_COUNT
 };
 
 static const uint32_t zt_kpool[KC_COUNT][8] __attribute__((aligned(32))) = {
@@ -122,7 +122,6 @@ static const uint32_t zt_kpool[KC_COUNT][8] __attribute__((aligned(32))) = {
     {0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu},
     {0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu},
     {0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu, 0xffffu},
-    {ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW, ZT_KEY_C_LOW},
     {ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A, ZT_KEY_M_A},
     {ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B, ZT_KEY_M_B},
     {0, 1, 2, 3, 4, 5, 6, 7},
@@ -389,6 +388,12 @@ static inline ZT_TARGET_AVX2 V dims_index_x8(const zt_dims *p, uint32_t q)
 
 /* ----------------------------------------------- independent queries */
 
+/* The key of the low levels' flips: u + 3 v (keys.h). */
+static inline ZT_TARGET_AVX2 V low_of(V u, V v)
+{
+    return _mm256_add_epi32(u, _mm256_add_epi32(v, _mm256_add_epi32(v, v)));
+}
+
 /* zt_spread_bits on eight words. */
 static inline ZT_TARGET_AVX2 V spread_x8(V x)
 {
@@ -440,8 +445,7 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
     kp = hash32x8(_mm256_xor_si256(u, v));
     r.kx = hash32x8(_mm256_add_epi32(u, v));
     r.ky = want_y ? hash32x8(_mm256_sub_epi32(u, v)) : r.kx;
-    r.j = c->shuffle ? index_perm_x8(g, kp, _mm256_xor_si256(kp, kc(KC_C_LOW)), c->bits)
-                     : g;
+    r.j = c->shuffle ? index_perm_x8(g, kp, low_of(u, v), c->bits) : g;
     return r;
 }
 
@@ -454,7 +458,7 @@ static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, 
     V v = hash32x8(_mm256_xor_si256(set1(Y), _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]))));
     V kp = hash32x8(_mm256_xor_si256(u, v));
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
-    _mm256_storeu_si256((V *)(void *)out->low, _mm256_xor_si256(kp, kc(KC_C_LOW)));
+    _mm256_storeu_si256((V *)(void *)out->low, low_of(u, v));
     _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(u, v)));
     _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(u, v)));
 }
@@ -492,27 +496,41 @@ static ZT_TARGET_AVX2 size_t query_2d_avx2(const zt_query_config *c, size_t n,
 /* ------------------------------------------------------- one query */
 
 /* One query, its independent strands side by side in the lanes of
- * 128-bit registers: (u, v); then (perm, x, y) hashed at once; the two
- * coordinates scrambled and reversed at once.  The rest is scalar. */
+ * 128-bit registers: (u, v) hashed at once; then the keys perm, x, y and
+ * the low levels' flips H(hi ^ low) hashed at once (low = u + 3 v needs
+ * no hash of its own); the two coordinates scrambled and reversed at
+ * once.  Only the nested hash of the index is scalar.  No 256-bit
+ * register is touched (no vzeroupper, no aligned stack frame). */
 typedef __m128i V4;
 
-static inline ZT_TARGET_AVX2 V4 set4(uint32_t v)
+static inline ZT_TARGET_AVX2 V4 kc4(int i)
 {
-    return _mm_set1_epi32((int)v);
+    return _mm256_castsi256_si128(kc(i));
 }
 
 static inline ZT_TARGET_AVX2 V4 hash32x4(V4 x)
 {
     x = _mm_xor_si128(x, _mm_srli_epi32(x, 16));
-    x = _mm_mullo_epi32(x, set4(0x7feb352du));
+    x = _mm_mullo_epi32(x, kc4(KC_HASH_M1));
     x = _mm_xor_si128(x, _mm_srli_epi32(x, 15));
-    x = _mm_mullo_epi32(x, set4(0x846ca68bu));
+    x = _mm_mullo_epi32(x, kc4(KC_HASH_M2));
     return _mm_xor_si128(x, _mm_srli_epi32(x, 16));
 }
 
+/* rev32x8 on four words (the tables are the same in both halves). */
 static inline ZT_TARGET_AVX2 V4 rev32x4(V4 v)
 {
-    return _mm256_castsi256_si128(rev32x8(_mm256_castsi128_si256(v)));
+    const V4 nib = kc4(KC_0F);
+    const V4 lo_tab = _mm_setr_epi8(0x00, (char)0x80, 0x40, (char)0xc0, 0x20, (char)0xa0, 0x60,
+                                    (char)0xe0, 0x10, (char)0x90, 0x50, (char)0xd0, 0x30,
+                                    (char)0xb0, 0x70, (char)0xf0);
+    const V4 hi_tab = _mm_setr_epi8(0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe, 0x1, 0x9, 0x5, 0xd,
+                                    0x3, 0xb, 0x7, 0xf);
+    const V4 bswap = _mm_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12);
+    V4 lo = _mm_and_si128(v, nib);
+    V4 hi = _mm_and_si128(_mm_srli_epi16(v, 4), nib);
+    V4 r = _mm_or_si128(_mm_shuffle_epi8(lo_tab, lo), _mm_shuffle_epi8(hi_tab, hi));
+    return _mm_shuffle_epi8(r, bswap);
 }
 
 static inline ZT_TARGET_AVX2 uint32_t rev1(uint32_t v)
@@ -522,67 +540,74 @@ static inline ZT_TARGET_AVX2 uint32_t rev1(uint32_t v)
 
 static inline ZT_TARGET_AVX2 V4 owen_rev_x4(V4 x, V4 key)
 {
-    x = _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x3d20adeau)));
+    x = _mm_xor_si128(x, _mm_mullo_epi32(x, kc4(KC_LK_0)));
     x = _mm_add_epi32(x, key);
-    x = _mm_mullo_epi32(x, _mm_or_si128(_mm_srli_epi32(key, 16), set4(1u)));
-    x = _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x05526c56u)));
-    return _mm_xor_si128(x, _mm_mullo_epi32(x, set4(0x53a22864u)));
+    x = _mm_mullo_epi32(x, _mm_or_si128(_mm_srli_epi32(key, 16), kc4(KC_1)));
+    x = _mm_xor_si128(x, _mm_mullo_epi32(x, kc4(KC_LK_1)));
+    return _mm_xor_si128(x, _mm_mullo_epi32(x, kc4(KC_LK_2)));
 }
 
-/* zt_query_pattern's keys and zt_pattern_index for one query: j in lane
- * 0 of the result, the scramble keys x, y in lanes 1, 2 of *keys. */
+/* zt_query_pattern's keys and zt_pattern_index for one query: returns j,
+ * with the scramble keys x, y in lanes 0, 1 of *kxy. */
 static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_t x, int32_t y,
-                                                uint32_t q, uint32_t dim, V4 *keys)
+                                                uint32_t q, uint32_t dim, V4 *kxy)
 {
-    uint32_t X = (uint32_t)x, Y = (uint32_t)y, g = q, perm;
-    V4 ab, uv, u, v, mix;
+    uint32_t X = (uint32_t)x, Y = (uint32_t)y, g = q, hi, perm, f;
+    V4 uv, u, v, mix, keys;
     if (c->blue) {
         X >>= c->blue_shift;
         Y >>= c->blue_shift;
         if (c->blue_shift)
             g |= zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
-    ab = _mm_setr_epi32((int)zt_dim_word_a(c->words, dim), (int)zt_dim_word_b(c->words, dim), 0, 0);
-    uv = hash32x4(_mm_xor_si128(ab, _mm_setr_epi32((int)X, (int)Y, 0, 0)));
+    hi = g >> 3;
+    uv = hash32x4(_mm_setr_epi32((int)(X ^ zt_dim_word_a(c->words, dim)),
+                                 (int)(Y ^ zt_dim_word_b(c->words, dim)), 0, 0));
     u = _mm_shuffle_epi32(uv, 0x00);
     v = _mm_shuffle_epi32(uv, 0x55);
-    /* lanes: u ^ v, u + v, u - v */
+    /* lanes: u ^ v, u + v, u - v, hi ^ (u + 3 v) */
     mix = _mm_blend_epi16(_mm_xor_si128(u, v), _mm_add_epi32(u, v), 0x0c);
     mix = _mm_blend_epi16(mix, _mm_sub_epi32(u, v), 0x30);
-    *keys = hash32x4(mix);
-    perm = (uint32_t)_mm_cvtsi128_si32(*keys);
+    mix = _mm_blend_epi16(mix,
+                          _mm_xor_si128(_mm_setr_epi32(0, 0, 0, (int)hi),
+                                        _mm_add_epi32(u, _mm_add_epi32(v, _mm_add_epi32(v, v)))),
+                          0xc0);
+    keys = hash32x4(mix);
+    *kxy = _mm_srli_si128(keys, 4);
+    perm = (uint32_t)_mm_cvtsi128_si32(keys);
+    f = (uint32_t)_mm_extract_epi32(keys, 3) & 0x7fu;
     if (!c->shuffle)
         return g;
-    if (c->bits < 3u)
-        return zt_index_perm(g, perm, perm ^ ZT_KEY_C_LOW, c->bits);
+    if (c->bits < 3u) { /* spp below 8 under blue noise: the general form */
+        uint32_t low = (uint32_t)_mm_cvtsi128_si32(u) + 3u * (uint32_t)_mm_cvtsi128_si32(v);
+        return zt_index_perm(g, perm, low, c->bits);
+    }
     {
-        uint32_t hi = g >> 3, high = 0;
+        uint32_t high = 0;
         if (c->bits > 3u) {
             unsigned nb = c->bits - 3u;
             high = rev1(zt_nest_rev(rev1(hi << (32u - nb)), perm)) >> (32u - nb);
         }
-        return (high << 3) | zt_low3_table[zt_low3_flips(hi, perm ^ ZT_KEY_C_LOW)][g & 7u];
+        return (high << 3) | zt_low3_table[f][g & 7u];
     }
 }
 
 static ZT_TARGET_AVX2 float one_1d_avx2(const zt_query_config *c, int32_t x, int32_t y,
                                         uint32_t q, uint32_t dim)
 {
-    V4 keys;
-    uint32_t j = one_index(c, x, y, q, dim, &keys);
-    uint32_t kx = (uint32_t)_mm_extract_epi32(keys, 1);
-    return zt_float_exact(zt_pattern_scramble(c->scramble, j, kx));
+    V4 kxy;
+    uint32_t j = one_index(c, x, y, q, dim, &kxy);
+    return zt_float_exact(zt_pattern_scramble(c->scramble, j, (uint32_t)_mm_cvtsi128_si32(kxy)));
 }
 
 static ZT_TARGET_AVX2 zt_float2 one_2d_avx2(const zt_query_config *c, int32_t x, int32_t y,
                                             uint32_t q, uint32_t dim)
 {
-    V4 keys, r, kxy;
-    uint32_t j = one_index(c, x, y, q, dim, &keys);
+    V4 kxy, r;
+    uint32_t j = one_index(c, x, y, q, dim, &kxy);
     __m128 f;
     zt_float2 out;
     r = _mm_setr_epi32((int)j, (int)zt_sobol1_rev(j), 0, 0);
-    kxy = _mm_srli_si128(keys, 4); /* x, y in lanes 0, 1 */
     if (c->scramble == ZT_SCRAMBLE_OWEN)
         r = rev32x4(owen_rev_x4(r, kxy));
     else if (c->scramble == ZT_SCRAMBLE_XOR)

@@ -10,14 +10,15 @@
  *             (odd multipliers: distinct dimensions, distinct words)
  *   u       = H(X ^ a)        X: the pixel's x (blue noise: its tile's)
  *   v       = H(Y ^ b)        Y: the pixel's y (blue noise: its tile's)
- *   perm    = H(u ^ v)        low = perm ^ C_LOW
+ *   perm    = H(u ^ v)        low = u + 3 v
  *   x       = H(u + v)        y   = H(u - v)
  *
  * u and v are bijections of X and Y for a given dimension, and the shuffle
  * key and the two scramble keys combine them differently, so two pixels
  * share a dimension's pattern only if three 32-bit combinations collide.
  * (low only decides the low three levels' flips, through one more strong
- * hash of (index, low): it need not be independent of perm.) */
+ * hash, H(index >> 3 ^ low): it need not be hashed itself, and one query
+ * hashes it in the same vector as the other three keys.) */
 #ifndef ZT_KEYS_H
 #define ZT_KEYS_H
 
@@ -30,7 +31,6 @@
 /* Hash domains: what a key is for. */
 enum { ZT_DOMAIN_1D = 0, ZT_DOMAIN_2D = 1, ZT_DOMAIN_1D_ARRAY = 2, ZT_DOMAIN_2D_ARRAY = 3 };
 
-#define ZT_KEY_C_LOW 0x9e3779b9u
 #define ZT_KEY_M_A 0x2c1b3c6du
 #define ZT_KEY_M_B 0x297a2d39u
 
@@ -66,7 +66,7 @@ static inline zt_keys zt_keys_from(uint32_t a, uint32_t b, uint32_t X, uint32_t 
     uint32_t u = zt_hash32(X ^ a), v = zt_hash32(Y ^ b);
     zt_keys k;
     k.perm = zt_hash32(u ^ v);
-    k.low = k.perm ^ ZT_KEY_C_LOW;
+    k.low = u + 3u * v;
     k.x = zt_hash32(u + v);
     k.y = zt_hash32(u - v);
     return k;
