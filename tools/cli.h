@@ -1,38 +1,93 @@
-/* cli.h - the number parsing both tools' option readers share. */
+/* cli.h - what the tools' option readers share: strict number parsing,
+ * the --version line, and checked standard output.
+ *
+ * Numbers are plain decimal: an optional '-' (only where the range has
+ * negative values), then digits, nothing else.  No blanks, no '+', no
+ * octal or hex (strtol and strtoull would take " -1" as 2^64-1 and "010"
+ * as 8). */
 #ifndef ZT_TOOLS_CLI_H
 #define ZT_TOOLS_CLI_H
 
 #include <errno.h>
+#include <limits.h>
 #include <stdint.h>
-#include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <zerotwo.h>
+
+/* The decimal digits of s (at least one, nothing after them) into *out;
+   0 on overflow past UINT64_MAX or anything that is not a digit. */
+static inline int parse_digits(const char *s, uint64_t *out)
+{
+    uint64_t v = 0;
+    if (*s == '\0')
+        return 0;
+    for (; *s != '\0'; s++) {
+        unsigned d;
+        if (*s < '0' || *s > '9')
+            return 0;
+        d = (unsigned)(*s - '0');
+        if (v > (UINT64_MAX - d) / 10u)
+            return 0;
+        v = v * 10u + d;
+    }
+    *out = v;
+    return 1;
+}
 
 /* A whole decimal number in [lo, hi] into *out; 0 (and *out untouched)
- * for anything else: empty, trailing text, out of range. */
+ * for anything else: empty, blanks, a sign lo does not allow, trailing
+ * text, out of range. */
 static inline int parse_long(const char *s, long lo, long hi, long *out)
 {
-    char *end;
+    uint64_t mag;
+    int neg = 0;
     long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno != 0 || end == s || *end != '\0' || v < lo || v > hi)
+    if (*s == '-' && lo < 0) {
+        neg = 1;
+        s++;
+    }
+    if (!parse_digits(s, &mag))
+        return 0;
+    /* |LONG_MIN| = LONG_MAX + 1 on two's complement */
+    if (mag > (uint64_t)LONG_MAX + (uint64_t)neg)
+        return 0;
+    v = neg ? (mag == (uint64_t)LONG_MAX + 1u ? -LONG_MAX - 1 : -(long)mag)
+            : (long)mag;
+    if (v < lo || v > hi)
         return 0;
     *out = v;
     return 1;
 }
 
-/* A whole unsigned 64-bit number (decimal, 0x hex or 0 octal). */
+/* A whole unsigned 64-bit decimal number, 0 .. 2^64-1. */
 static inline int parse_u64(const char *s, uint64_t *out)
 {
-    char *end;
-    unsigned long long v;
-    if (*s == '-' || *s == '\0')
-        return 0;
+    return parse_digits(s, out);
+}
+
+/* "zt-render 1.1.0 (libzerotwo 1.1.0)": the version the tool was built
+   from (the header's) and the library it runs with (zt_version_string). */
+static inline void print_version(const char *prog)
+{
+    printf("%s %d.%d.%d (libzerotwo %s)\n", prog, ZT_VERSION_MAJOR,
+           ZT_VERSION_MINOR, ZT_VERSION_PATCH, zt_version_string());
+}
+
+/* Flush standard output and report a write error (a full disk, a closed
+   pipe, /dev/full): 0 if all went out, else 1 after one line on stderr. */
+static inline int finish_stdout(const char *prog)
+{
+    int bad;
     errno = 0;
-    v = strtoull(s, &end, 0);
-    if (errno != 0 || *end != '\0')
-        return 0;
-    *out = (uint64_t)v;
-    return 1;
+    bad = fflush(stdout) != 0 || ferror(stdout);
+    if (bad) {
+        fprintf(stderr, "%s: writing standard output: %s\n", prog,
+                errno != 0 ? strerror(errno) : "write error");
+        return 1;
+    }
+    return 0;
 }
 
 #endif

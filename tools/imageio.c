@@ -1,10 +1,9 @@
 /*
  * tools/imageio.c - EXR through OpenEXR's C core API, PNG through
- * libpng's simplified API, and the preview colour maps.
+ * libpng's simplified API.
  */
 #include "imageio.h"
 
-#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,9 +23,33 @@ static int fail(char *err, size_t n, const char *fmt, ...)
     return 1;
 }
 
+/* The OpenEXR core prints its own message on stderr unless the context
+ * has an error handler: this one keeps the first message of the current
+ * call instead, and exr_fail puts it into the tool's one line.  The tools
+ * are single-threaded: one static buffer is enough. */
+static char exr_message[512];
+
+static void exr_keep_message(exr_const_context_t ctx, exr_result_t code,
+                             const char *msg)
+{
+    (void)ctx;
+    (void)code;
+    if (exr_message[0] == '\0' && msg != NULL)
+        snprintf(exr_message, sizeof exr_message, "%s", msg);
+}
+
+static void exr_quiet_init(exr_context_initializer_t *init)
+{
+    exr_message[0] = '\0';
+    init->error_handler_fn = exr_keep_message;
+}
+
 static int exr_fail(char *err, size_t n, const char *path, const char *what,
                     exr_result_t rv)
 {
+    if (exr_message[0] != '\0')
+        return fail(err, n, "%s: %s failed: %s (%s)", path, what,
+                    exr_get_default_error_message(rv), exr_message);
     return fail(err, n, "%s: %s failed: %s", path, what,
                 exr_get_default_error_message(rv));
 }
@@ -44,6 +67,7 @@ int exr_write_float(const char *path, int width, int height, int nch,
 
     if (width < 1 || height < 1 || nch < 1)
         return fail(err, err_size, "%s: empty image", path);
+    exr_quiet_init(&init);
     rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rv != EXR_ERR_SUCCESS)
         return exr_fail(err, err_size, path, "exr_start_write", rv);
@@ -125,6 +149,7 @@ int exr_read_float(const char *path, const char *name, float **out,
     int lines = 0, w, h, y, c, k, found = -1, started = 0, rc = 1;
     float *buf = NULL;
 
+    exr_quiet_init(&init);
     rv = exr_start_read(&ctx, path, &init);
     if (rv != EXR_ERR_SUCCESS)
         return exr_fail(err, err_size, path, "exr_start_read", rv);
@@ -247,28 +272,4 @@ int png_read_rgb(const char *path, unsigned char **rgb, int *width,
     *width = (int)img.width;
     *height = (int)img.height;
     return 0;
-}
-
-unsigned char srgb_encode(double v)
-{
-    double s;
-    if (!(v > 0.0))
-        return 0;
-    if (v >= 1.0)
-        return 255;
-    s = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-    return (unsigned char)floor(s * 255.0 + 0.5);
-}
-
-void diverging_rgb(double t, unsigned char rgb[3])
-{
-    static const double neg[3] = {59, 76, 192}, mid[3] = {221, 221, 221},
-                        pos[3] = {180, 4, 38};
-    const double *end = t < 0.0 ? neg : pos;
-    double a = fabs(t);
-    int k;
-    if (!(a <= 1.0))
-        a = 1.0; /* also NaN */
-    for (k = 0; k < 3; k++)
-        rgb[k] = (unsigned char)floor(mid[k] + a * (end[k] - mid[k]) + 0.5);
 }

@@ -1,7 +1,7 @@
 /*
  * tools/imageio.h - the tools' image files: float OpenEXR (OpenEXR's C
- * core API) and 8-bit sRGB PNG (libpng's simplified API), plus the
- * colour maps of the previews.  On failure every function returns
+ * core API) and 8-bit RGB PNG (libpng's simplified API); the colour
+ * maps are in preview.h.  On failure every function returns
  * non-zero and writes a sentence to err (err_size bytes, may be 0).
  */
 #ifndef ZT_TOOLS_IMAGEIO_H
@@ -26,11 +26,5 @@ int png_write_rgb(const char *path, int width, int height,
                   const unsigned char *rgb, char *err, size_t err_size);
 int png_read_rgb(const char *path, unsigned char **rgb, int *width,
                  int *height, char *err, size_t err_size);
-
-/* Linear value in [0, 1] (clamped) to an 8-bit sRGB code. */
-unsigned char srgb_encode(double linear);
-/* Diverging map (blue - white - red, Moreland's cool-warm end points)
-   of t in [-1, 1] (clamped): blue negative, red positive. */
-void diverging_rgb(double t, unsigned char rgb[3]);
 
 #endif /* ZT_TOOLS_IMAGEIO_H */

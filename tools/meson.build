@@ -1,14 +1,29 @@
-# tools/meson.build - zt-pattern and zt-render (when OpenEXR and libpng
-# are found) and their tests; the same as tools/tools.mk.
-tools_scene = static_library('zt_tools_scene', 'scene.c', 'render.c',
-  dependencies : zerotwo_static_dep)
-tools_scene_dep = declare_dependency(link_with : tools_scene,
-  dependencies : zerotwo_static_dep)
+# tools/meson.build - zt-points always; zt-pattern and zt-render when
+# OpenEXR and libpng are found; their tests.  The same as tools/tools.mk.
+tools_core = static_library('zt_tools_core', 'scene.c', 'render.c', 'spectrum.c',
+  'preview.c', 'outfiles.c', 'table.c',
+  dependencies : [zerotwo_static_dep, libm])
+tools_core_dep = declare_dependency(link_with : tools_core,
+  dependencies : [zerotwo_static_dep, libm])
 
 test('tools-scene', executable('test_scene', 'tests/test_scene.c',
-  dependencies : tools_scene_dep), timeout : 300)
+  dependencies : tools_core_dep), timeout : 300)
 test('tools-render', executable('test_render', 'tests/test_render.c',
-  dependencies : tools_scene_dep), timeout : 300)
+  dependencies : tools_core_dep), timeout : 300)
+test('tools-spectrum', executable('test_spectrum', 'tests/test_spectrum.c',
+  dependencies : tools_core_dep))
+test('tools-preview', executable('test_preview', 'tests/test_preview.c',
+  dependencies : tools_core_dep))
+test('tools-blue-noise', executable('test_blue_noise', 'tests/test_blue_noise.c',
+  dependencies : tools_core_dep), timeout : 120)
+
+zt_points = executable('zt-points', 'zt-points.c',
+  dependencies : tools_core_dep, install : true)
+check_points = executable('check_points', 'tests/check_points.c',
+  dependencies : [zerotwo_static_dep, libm])
+test('tools-points', find_program('sh'),
+  args : [files('tests/points.sh'), meson.current_build_dir()],
+  depends : [zt_points, check_points], timeout : 120)
 
 # OpenEXR's C core library only (not the C++ ones the .pc file lists);
 # its headers as system headers (anonymous unions vs -Wpedantic).
@@ -25,14 +40,14 @@ if exr_pc.found() and png_dep.found()
     imageio_dep = declare_dependency(link_with : imageio,
       dependencies : [exr_dep, png_dep, libm])
     zt_render = executable('zt-render', 'zt-render.c',
-      dependencies : [tools_scene_dep, imageio_dep], install : true)
+      dependencies : [tools_core_dep, imageio_dep], install : true)
     zt_pattern = executable('zt-pattern', 'zt-pattern.c',
-      dependencies : [imageio_dep, zerotwo_static_dep], install : true)
+      dependencies : [imageio_dep, tools_core_dep], install : true)
     test('tools-imageio', executable('test_imageio', 'tests/test_imageio.c',
       dependencies : imageio_dep), args : [meson.current_build_dir()])
     test('tools-cli', find_program('sh'),
       args : [files('tests/cli.sh'), meson.current_build_dir()],
-      depends : [zt_render, zt_pattern], timeout : 120)
+      depends : [zt_render, zt_pattern, zt_points], timeout : 120)
   endif
 endif
 if not (exr_pc.found() and png_dep.found())

@@ -36,6 +36,34 @@ static int is_zt(int kind)
 
 int render_supports_no_shuffle(int kind) { return is_zt(kind); }
 
+int render_supports_blue_noise(int kind)
+{
+    return kind == SAMPLER_PIXEL_OWEN || kind == SAMPLER_PIXEL_XOR;
+}
+
+double render_memory_bytes(int kind, int spp, int light_samples)
+{
+    double n = light_samples, m = spp;
+    if (is_zt(kind)) {
+        n = zt_round_count(NULL, light_samples);
+        m = zt_round_count(NULL, spp);
+    }
+    switch (kind) {
+    case SAMPLER_PBRT3:
+        /* 4 1D + 4 2D dimensions and the 2D array, in the prototype and
+           in the tile clone alive beside it */
+        return 2.0 * m * (4.0 * 4.0 + 4.0 * 8.0 + 8.0 * n) + 65536.0;
+    case SAMPLER_STRATIFIED:
+        return 16.0 * m * (1.0 + n) + 65536.0;
+    case SAMPLER_PIXEL_OWEN:
+    case SAMPLER_PIXEL_XOR:
+        /* the handle and one 8-sample block of the array */
+        return 8.0 * 8.0 * n + 65536.0;
+    default:
+        return 65536.0;
+    }
+}
+
 int render_effective_spp(int kind, int spp)
 {
     if (kind < 0 || kind >= SAMPLER_COUNT || spp < 1)
@@ -137,14 +165,14 @@ static int render_baseline(const zt_scene *sc, int kind, int spp, int n,
     int px, py, s, k;
 
     if ((size_t)spp > ((size_t)-1) / 16u / (size_t)n)
-        return 1;
+        return ZT_ERR_TOO_LARGE;
     if (kind == SAMPLER_STRATIFIED) {
         film = malloc(sizeof(double) * 2u * (size_t)spp);
         light = malloc(sizeof(double) * 2u * (size_t)spp * (size_t)n);
         if (film == NULL || light == NULL) {
             free(film);
             free(light);
-            return 1;
+            return ZT_ERR_OUT_OF_MEMORY;
         }
     }
     for (py = 0; py < sc->height; py++)
@@ -198,14 +226,16 @@ static int render_zt_block(const zt_scene *sc, zt_sampler *s, int n,
         for (px = x0; px < x1; px++) {
             double sum = 0.0;
             int64_t count = 0;
-            if (zt_start_pixel(s, px, py) != ZT_OK)
-                return 1;
+            zt_status st = zt_start_pixel(s, px, py);
+            if (st != ZT_OK)
+                return st;
             do {
                 zt_float2 p = zt_get_2d(s);
                 const zt_float2 *l = zt_get_2d_array(s, n);
                 double acc = 0.0;
                 if (l == NULL || zt_sampler_last_error(s) != ZT_OK)
-                    return 1;
+                    return zt_sampler_last_error(s) != ZT_OK ? zt_sampler_last_error(s)
+                                                             : ZT_ERR_ARRAY_MISMATCH;
                 for (k = 0; k < n; k++)
                     acc += scene_estimate(sc, px + (double)p.x, py + (double)p.y,
                                           l[k].x, l[k].y);
@@ -218,16 +248,18 @@ static int render_zt_block(const zt_scene *sc, zt_sampler *s, int n,
 }
 
 static int render_zt(const zt_scene *sc, int kind, int spp, int n,
-                     uint64_t seed, int no_shuffle, float *est)
+                     uint64_t seed, int options, float *est)
 {
     zt_options o;
     zt_sampler *s = NULL;
-    int rc = 1;
+    int rc;
 
     zt_options_init(&o);
     o.samples_per_pixel = spp;
-    if (no_shuffle)
+    if (options & RENDER_NO_SHUFFLE)
         o.flags |= ZT_FLAG_NO_SHUFFLE;
+    if (options & RENDER_BLUE_NOISE)
+        o.flags |= RENDER_ZT_FLAG_BLUE_NOISE;
     if (kind == SAMPLER_PBRT3) {
         o.mode = ZT_MODE_PBRT3;
     } else {
@@ -235,9 +267,11 @@ static int render_zt(const zt_scene *sc, int kind, int spp, int n,
         o.scramble = kind == SAMPLER_PIXEL_OWEN ? ZT_SCRAMBLE_OWEN : ZT_SCRAMBLE_XOR;
         o.seed = seed;
     }
-    if (zt_sampler_create(&o, &s) != ZT_OK)
-        return 1;
-    if (zt_request_2d_array(s, n) != ZT_OK)
+    rc = zt_sampler_create(&o, &s);
+    if (rc != ZT_OK)
+        return rc;
+    rc = zt_request_2d_array(s, n);
+    if (rc != ZT_OK)
         goto done;
     if (kind == SAMPLER_PBRT3) {
         /* pbrt-v3's SamplerIntegrator::Render: 16x16 tiles, one clone per
@@ -250,17 +284,17 @@ static int render_zt(const zt_scene *sc, int kind, int spp, int n,
                 zt_sampler *t = NULL;
                 uint64_t ts = (uint64_t)ty * (uint64_t)tiles_x + (uint64_t)tx +
                               seed * (uint64_t)tiles_x * (uint64_t)tiles_y;
-                int x1 = tx * 16 + 16, y1 = ty * 16 + 16, bad;
-                if (zt_sampler_clone(s, ts, &t) != ZT_OK)
+                int x1 = tx * 16 + 16, y1 = ty * 16 + 16;
+                rc = zt_sampler_clone(s, ts, &t);
+                if (rc != ZT_OK)
                     goto done;
-                bad = render_zt_block(sc, t, n, tx * 16, ty * 16,
-                                      x1 < sc->width ? x1 : sc->width,
-                                      y1 < sc->height ? y1 : sc->height, est);
+                rc = render_zt_block(sc, t, n, tx * 16, ty * 16,
+                                     x1 < sc->width ? x1 : sc->width,
+                                     y1 < sc->height ? y1 : sc->height, est);
                 zt_sampler_destroy(t);
-                if (bad)
+                if (rc != ZT_OK)
                     goto done;
             }
-        rc = 0;
     } else {
         rc = render_zt_block(sc, s, n, 0, 0, sc->width, sc->height, est);
     }
@@ -270,18 +304,20 @@ done:
 }
 
 int render_image(const zt_scene *sc, int kind, int spp, int light_samples,
-                 uint64_t seed, int no_shuffle, float *estimate)
+                 uint64_t seed, int options, float *estimate)
 {
     if (sc == NULL || estimate == NULL || spp < 1 || light_samples < 1 ||
-        kind < 0 || kind >= SAMPLER_COUNT || sc->width < 1 || sc->height < 1)
-        return 1;
+        kind < 0 || kind >= SAMPLER_COUNT || sc->width < 1 || sc->height < 1 ||
+        (options & ~(RENDER_NO_SHUFFLE | RENDER_BLUE_NOISE)) != 0)
+        return ZT_ERR_INVALID_ARGUMENT;
+    if (((options & RENDER_NO_SHUFFLE) && !render_supports_no_shuffle(kind)) ||
+        ((options & RENDER_BLUE_NOISE) && !render_supports_blue_noise(kind)))
+        return ZT_ERR_INVALID_ARGUMENT; /* meaningless for this kind */
     if (is_zt(kind)) {
         int n = (int)zt_round_count(NULL, light_samples);
         if (n < 1)
-            return 1;
-        return render_zt(sc, kind, spp, n, seed, no_shuffle, estimate);
+            return ZT_ERR_INVALID_ARGUMENT;
+        return render_zt(sc, kind, spp, n, seed, options, estimate);
     }
-    if (no_shuffle)
-        return 1; /* meaningless for the baselines */
     return render_baseline(sc, kind, spp, light_samples, seed, estimate);
 }

@@ -25,24 +25,48 @@
 
 #include <stdint.h>
 
+#include <zerotwo.h>
+
 #include "scene.h"
 
 enum { SAMPLER_PIXEL_OWEN, SAMPLER_PIXEL_XOR, SAMPLER_PBRT3, SAMPLER_RANDOM, SAMPLER_STRATIFIED, SAMPLER_COUNT };
 int         sampler_kind_parse(const char *name);   /* -1 if unknown */
 const char *sampler_kind_name(int kind);
+
+/* render_image's options, a bit mask (0: none).  RENDER_NO_SHUFFLE (1,
+   what callers passing no_shuffle = 1 always meant) sets
+   ZT_FLAG_NO_SHUFFLE: the zt samplers only.  RENDER_BLUE_NOISE sets
+   ZT_FLAG_BLUE_NOISE: pixel-owen and pixel-xor only. */
+enum { RENDER_NO_SHUFFLE = 1, RENDER_BLUE_NOISE = 2 };
+/* ZT_FLAG_BLUE_NOISE (SPEC.md "Version 1.1"): the value of the library's
+   flag, named here so that the tools build against a header that does
+   not have it yet (such a library refuses the bit: INVALID_ARGUMENT). */
+#define RENDER_ZT_FLAG_BLUE_NOISE 8u
+
 /* Render every pixel with spp samples (rounded to a power of two for the zt
    samplers), light_samples light samples per camera sample; estimate[w*h]
    row-major. seed picks an independent randomisation (PBRT3: clone per
    16x16 tile with pbrt-v3's tile seed + seed offset, documented). Returns 0,
-   or non-zero on error. */
+   or non-zero on error: the zt_status of the failing libzerotwo call, or
+   ZT_ERR_INVALID_ARGUMENT (bad arguments, an option the kind lacks),
+   ZT_ERR_OUT_OF_MEMORY or ZT_ERR_TOO_LARGE (the baselines' buffers). */
 int render_image(const zt_scene *sc, int kind, int spp, int light_samples,
-                 uint64_t seed, int no_shuffle, float *estimate);
+                 uint64_t seed, int options, float *estimate);
 
 /* The samples per pixel render_image really takes for kind and spp (the
    zt samplers round up to a power of two); -1 if spp < 1 or kind is
    unknown. */
 int render_effective_spp(int kind, int spp);
-/* 1 if kind supports no_shuffle (pixel-owen, pixel-xor, pbrt3), else 0 */
+/* 1 if kind supports RENDER_NO_SHUFFLE (pixel-owen, pixel-xor, pbrt3) /
+   RENDER_BLUE_NOISE (pixel-owen, pixel-xor), else 0 */
 int render_supports_no_shuffle(int kind);
+int render_supports_blue_noise(int kind);
+
+/* An upper bound of the bytes render_image allocates for kind, spp and
+   light_samples (the sampler's tables, the baselines' point buffers;
+   not the image): PIXEL mode a few KiB whatever spp, PBRT3 mode the
+   prototype's and one tile clone's tables, 2 x spp x (48 + 8 n) bytes,
+   stratified 16 x spp x (1 + n).  A double: it can exceed size_t. */
+double render_memory_bytes(int kind, int spp, int light_samples);
 
 #endif /* ZT_TOOLS_RENDER_H */

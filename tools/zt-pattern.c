@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "imageio.h"
+#include "outfiles.h"
 
 static const char *prog = "zt-pattern";
 
@@ -28,18 +29,25 @@ static void usage(FILE *f)
 "                          PBRT3 mode takes only default or xor)\n"
 "  --spp N                 samples per pixel, 1..65536, rounded up to a\n"
 "                          power of two (default 64)\n"
-"  --seed N                PIXEL mode seed, 0..2^64-1 (default 0; PBRT3\n"
-"                          mode: the tile clone's seed, as pbrt-v3's\n"
-"                          Clone(seed))\n"
+"  --seed N                PIXEL mode seed, decimal 0..18446744073709551615\n"
+"                          (default 0; PBRT3 mode: the tile clone's seed,\n"
+"                          as pbrt-v3's Clone(seed))\n"
 "  --pixel X,Y             the pixel (default 0,0)\n"
 "  --dimension D           which 2D dimension, 0..1023 (default 0)\n"
 "  --no-shuffle            ZT_FLAG_NO_SHUFFLE\n"
+"  --highlight K           draw samples 0..K-1 larger, in red, numbered by\n"
+"                          size (sample 0 largest): the order the sampler\n"
+"                          hands the points out in, 0..spp (default 0)\n"
 "  --image-size PX         the PNG is PX x PX pixels, 64..8192 (default 512)\n"
 "  --grid A                overlay the elementary intervals of shape\n"
 "                          2^-A (wide) x 2^-(m-A) (high), 0 <= A <= m;\n"
 "                          each cell then holds exactly one point\n"
 "  --output FILE           the PNG to write (default pattern.png)\n"
-"  --help                  this text\n");
+"  --version               the tool's and the library's version\n"
+"  --help                  this text\n"
+"\n"
+"Options take their value as the next argument or after '='; given twice,\n"
+"the last one counts.\n");
 }
 
 static int bad(const char *fmt, const char *a)
@@ -67,7 +75,8 @@ static int is_net_shape(const zt_float2 *p, long n, int m, int a, unsigned char 
     return 1;
 }
 
-static void dot(unsigned char *rgb, int size, double x, double y, int r)
+static void dot(unsigned char *rgb, int size, double x, double y, int r,
+                const unsigned char c[3])
 {
     int cx = (int)(x * size), cy = (int)((1.0 - y) * size), dx, dy;
     for (dy = -r; dy <= r; dy++)
@@ -75,17 +84,17 @@ static void dot(unsigned char *rgb, int size, double x, double y, int r)
             int px = cx + dx, py = cy + dy;
             if (dx * dx + dy * dy > r * r + r || px < 0 || py < 0 || px >= size || py >= size)
                 continue;
-            rgb[3 * ((size_t)py * size + px)] = 20;
-            rgb[3 * ((size_t)py * size + px) + 1] = 20;
-            rgb[3 * ((size_t)py * size + px) + 2] = 20;
+            memcpy(rgb + 3 * ((size_t)py * size + px), c, 3);
         }
 }
 
 int main(int argc, char **argv)
 {
     const char *output = "pattern.png", *mode_s = "pixel", *scr_s = "default";
-    long spp = 64, dim = 0, size = 512, grid = -1, px = 0, py = 0;
-    unsigned long long seed = 0;
+    long spp = 64, dim = 0, size = 512, grid = -1, px = 0, py = 0, highlight = 0;
+    uint64_t seed = 0;
+    outfiles out;
+    const char *tmp;
     int no_shuffle = 0, i, m, a, nets = 0, rc = 1;
     zt_options o;
     zt_sampler *s = NULL;
@@ -104,12 +113,17 @@ int main(int argc, char **argv)
             return bad("unknown argument '%s'", arg);
         memcpy(name, arg, len);
         name[len] = '\0';
-        if (strcmp(name, "--help") == 0 || strcmp(name, "--no-shuffle") == 0) {
+        if (strcmp(name, "--help") == 0 || strcmp(name, "--no-shuffle") == 0 ||
+            strcmp(name, "--version") == 0) {
             if (eq)
                 return bad("option %s takes no value", name);
             if (name[2] == 'h') {
                 usage(stdout);
-                return 0;
+                return finish_stdout(prog);
+            }
+            if (name[2] == 'v') {
+                print_version(prog);
+                return finish_stdout(prog);
             }
             no_shuffle = 1;
             continue;
@@ -118,7 +132,7 @@ int main(int argc, char **argv)
             strcmp(name, "--spp") != 0 && strcmp(name, "--seed") != 0 &&
             strcmp(name, "--pixel") != 0 && strcmp(name, "--dimension") != 0 &&
             strcmp(name, "--image-size") != 0 && strcmp(name, "--grid") != 0 &&
-            strcmp(name, "--output") != 0)
+            strcmp(name, "--output") != 0 && strcmp(name, "--highlight") != 0)
             return bad("unknown option '%s'", name);
         if (eq)
             val = eq + 1;
@@ -139,21 +153,23 @@ int main(int argc, char **argv)
             if (!parse_long(val, 1, 65536, &spp))
                 return bad("--spp wants an integer in 1..65536, not '%s'", val);
         } else if (strcmp(name, "--seed") == 0) {
-            char *end;
-            errno = 0;
-            seed = strtoull(val, &end, 0);
-            if (errno != 0 || end == val || *end != '\0' || *val == '-')
-                return bad("--seed wants an integer in 0..2^64-1, not '%s'", val);
+            if (!parse_u64(val, &seed))
+                return bad("--seed wants a decimal integer in 0..18446744073709551615 "
+                           "(no sign, blanks or 0x), not '%s'", val);
         } else if (strcmp(name, "--pixel") == 0) {
-            char *c, *end;
-            errno = 0;
-            px = strtol(val, &c, 10);
-            if (c == val || *c != ',')
+            char part[32];
+            const char *c = strchr(val, ',');
+            size_t len = c ? (size_t)(c - val) : 0;
+            if (c == NULL || len == 0 || len >= sizeof part)
                 return bad("--pixel wants X,Y (e.g. 3,-2), not '%s'", val);
-            py = strtol(c + 1, &end, 10);
-            if (errno != 0 || end == c + 1 || *end != '\0' || px < INT32_MIN ||
-                px > INT32_MAX || py < INT32_MIN || py > INT32_MAX)
+            memcpy(part, val, len);
+            part[len] = '\0';
+            if (!parse_long(part, INT32_MIN, INT32_MAX, &px) ||
+                !parse_long(c + 1, INT32_MIN, INT32_MAX, &py))
                 return bad("--pixel wants X,Y (32-bit integers), not '%s'", val);
+        } else if (strcmp(name, "--highlight") == 0) {
+            if (!parse_long(val, 0, 65536, &highlight))
+                return bad("--highlight wants an integer in 0..spp, not '%s'", val);
         } else if (strcmp(name, "--dimension") == 0) {
             if (!parse_long(val, 0, 1023, &dim))
                 return bad("--dimension wants an integer in 0..1023, not '%s'", val);
@@ -196,6 +212,10 @@ int main(int argc, char **argv)
     if (grid > m) {
         snprintf(msg, sizeof msg, "%ld", grid);
         fprintf(stderr, "%s: --grid %s: A must be at most log2(spp) = %d\n", prog, msg, m);
+        return 2;
+    }
+    if (highlight > n) {
+        fprintf(stderr, "%s: --highlight %ld: at most spp = %ld\n", prog, highlight, n);
         return 2;
     }
     if (n != spp)
@@ -249,9 +269,25 @@ int main(int argc, char **argv)
                 }
             }
     }
-    for (k = 0; k < n; k++)
-        dot(rgb, (int)size, pts[k].x, pts[k].y, size >= 512 ? 3 : 2);
-    if (png_write_rgb(output, (int)size, (int)size, rgb, msg, sizeof msg)) {
+    {
+        static const unsigned char ink[3] = {20, 20, 20}, red[3] = {200, 30, 30};
+        int r = size >= 512 ? 3 : 2;
+        for (k = highlight; k < n; k++)
+            dot(rgb, (int)size, pts[k].x, pts[k].y, r, ink);
+        /* the first K samples on top, sample 0 the largest */
+        for (k = highlight - 1; k >= 0; k--)
+            dot(rgb, (int)size, pts[k].x, pts[k].y,
+                r + 1 + (int)(r * (highlight - k) / (highlight > 0 ? highlight : 1)), red);
+    }
+    outfiles_init(&out);
+    tmp = outfiles_add(&out, output);
+    if (tmp == NULL) {
+        fprintf(stderr, "%s: --output name too long\n", prog);
+        goto done;
+    }
+    if (png_write_rgb(tmp, (int)size, (int)size, rgb, msg, sizeof msg)) {
+        outfiles_message(&out, msg, sizeof msg);
+        outfiles_abort(&out);
         fprintf(stderr, "%s: %s\n", prog, msg);
         goto done;
     }
@@ -264,7 +300,15 @@ int main(int argc, char **argv)
     if (grid >= 0)
         printf("; grid a=%ld: %s", grid,
                is_net_shape(pts, n, m, (int)grid, seen) ? "one point per cell" : "NOT one point per cell");
-    printf("\n");
+    printf("; sample 0 at (%.9g, %.9g)\n", (double)pts[0].x, (double)pts[0].y);
+    if (finish_stdout(prog)) {
+        outfiles_abort(&out);
+        goto done;
+    }
+    if (outfiles_commit(&out, msg, sizeof msg)) {
+        fprintf(stderr, "%s: %s\n", prog, msg);
+        goto done;
+    }
     rc = 0;
 done:
     free(pts);

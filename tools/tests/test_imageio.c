@@ -1,7 +1,7 @@
 /*
  * test_imageio.c - the EXR written with OpenEXR's C core API and read
  * back with it, bit for bit; the PNG written and read back with libpng;
- * the colour maps' end points.  Files go to the directory given as
+ * OpenEXR's own messages kept out of stderr (one line from the tool).  Files go to the directory given as
  * argv[1] (default: the current one).
  */
 #include <math.h>
@@ -82,31 +82,11 @@ static void test_png(void)
     CHECK(png_read_rgb(path, &got, &gw, &gh, err, sizeof err) != 0, "reading a missing file fails");
 }
 
-static void test_maps(void)
-{
-    unsigned char c[3];
-    CHECK(srgb_encode(0.0) == 0 && srgb_encode(-1.0) == 0 && srgb_encode(NAN) == 0, "black");
-    CHECK(srgb_encode(1.0) == 255 && srgb_encode(7.0) == 255, "white");
-    /* sRGB(0.5) = 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354 -> 187.5 -> 188 */
-    CHECK(srgb_encode(0.5) == 188, "sRGB(0.5) = 188, got %d", srgb_encode(0.5));
-    CHECK(srgb_encode(0.002) == 7, "linear toe: 0.002 * 12.92 * 255 = 6.6 -> 7, got %d",
-          srgb_encode(0.002));
-    diverging_rgb(0.0, c);
-    CHECK(c[0] == 221 && c[1] == 221 && c[2] == 221, "0: grey-white");
-    diverging_rgb(-1.0, c);
-    CHECK(c[0] == 59 && c[1] == 76 && c[2] == 192, "-1: blue");
-    diverging_rgb(-5.0, c);
-    CHECK(c[0] == 59 && c[1] == 76 && c[2] == 192, "-5: clamped blue");
-    diverging_rgb(1.0, c);
-    CHECK(c[0] == 180 && c[1] == 4 && c[2] == 38, "+1: red");
-}
-
 int main(int argc, char **argv)
 {
     if (argc > 1)
         snprintf(dir, sizeof dir, "%s", argv[1]);
     test_exr();
     test_png();
-    test_maps();
     return check_report("test_imageio");
 }
