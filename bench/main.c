@@ -1,13 +1,15 @@
 /* main.c - zt-bench: the speed section and the error study.
  *
- *   zt-bench [--quick] [--only speed|error] OUTDIR
+ *   zt-bench [--quick] [--only speed|error|workload] OUTDIR
  *
- * writes OUTDIR/speed.csv, OUTDIR/error.csv and OUTDIR/slopes.csv; the
+ * writes OUTDIR/speed.csv, OUTDIR/error.csv, OUTDIR/slopes.csv,
+ * OUTDIR/equal_time.csv and OUTDIR/blue_noise.csv (equal_time.c); the
  * report (bench/report.py) turns them into report.md and the plot. */
 #include <stdio.h>
 #include <string.h>
 
 #include "bench.h"
+#include "equal_time.h"
 
 static FILE *open_in(const char *dir, const char *name)
 {
@@ -37,12 +39,12 @@ int main(int argc, char **argv)
         else if (argv[i][0] != '-' && !dir)
             dir = argv[i];
         else {
-            fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error] OUTDIR\n");
+            fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error|workload] OUTDIR\n");
             return 2;
         }
     }
     if (!dir) {
-        fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error] OUTDIR\n");
+        fprintf(stderr, "usage: zt-bench [--quick] [--only speed|error|workload] OUTDIR\n");
         return 2;
     }
     cfg.speed_reps = cfg.quick ? 5 : 101;
@@ -76,6 +78,8 @@ int main(int argc, char **argv)
         fclose(error);
         fclose(slopes);
     }
+    if (!only || !strcmp(only, "workload"))
+        fail |= bench_workload(&cfg, dir);
     /* The sink keeps every timed result alive; print it so it is used. */
     fprintf(stderr, "zt-bench: checksum %.6g; clock: %s\n", (double)bench_sink,
             bench_clock_name());

@@ -4,20 +4,41 @@
 #
 # Debian packages are installed with apt-get when running as root (as on
 # CI); otherwise the missing ones are listed with the command to install
-# them.  Python packages are installed with pip when missing.
+# them.
+#
+# The Python packages of `make demo` (numpy, matplotlib: its plots) and
+# of `make bench` (numpy, scipy, matplotlib: the report) go into a
+# project-local virtual environment, $VENV (default $B/venv, B defaulting
+# to build-make), never into the interpreter of the system or the user:
+# it is created with `python3 -m venv --system-site-packages`, so that
+# packages already installed (e.g. Debian's python3-numpy) are used as
+# they are, and only what is missing is installed into it with its pip.
+# Remove the directory to undo everything.  `make demo` runs without
+# its plots when this fails; `make bench` stops.
+#
+# `test` keeps its Python packages (pytest, numpy for the binding's
+# tests) in the interpreter the tests run with, as before.
+#
+# Environment: PYTHON (the interpreter the venv is made from, default
+# python3), B, VENV.
 set -u
 what=${1:-all}
 
 apt_pkgs="gcc g++ make pkg-config meson ninja-build"
-py_pkgs=""
+py_pkgs=""      # into the interpreter itself (the test suite's)
+venv_pkgs=""    # into $VENV
+venv_required=1 # 0: a failure only warns (the demo's plots)
 case $what in
 test)  apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
        py_pkgs="pytest numpy" ;;
-demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev" ;;
-bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev"
-       py_pkgs="numpy scipy matplotlib" ;;
-all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
-       py_pkgs="pytest numpy scipy matplotlib" ;;
+demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
+       venv_pkgs="numpy matplotlib"
+       venv_required=0 ;;
+bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
+       venv_pkgs="numpy scipy matplotlib" ;;
+all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev python3-venv"
+       py_pkgs="pytest numpy"
+       venv_pkgs="numpy scipy matplotlib" ;;
 *) echo "usage: $0 [test|demo|bench|all]" >&2; exit 2 ;;
 esac
 
@@ -56,3 +77,40 @@ if [ -n "$py_pkgs" ]; then
         echo "deps: installed:$pmissing"
     fi
 fi
+
+# The virtual environment: made once, filled with what is missing.
+venv_fail() {
+    echo "deps: $*" >&2
+    if [ "$venv_required" -eq 1 ]; then
+        exit 1
+    fi
+    echo "deps: going on without them (the demo skips its plots)" >&2
+    exit 0
+}
+if [ -n "$venv_pkgs" ]; then
+    VENV=${VENV:-${B:-build-make}/venv}
+    VPY="$VENV/bin/python"
+    if [ ! -x "$VPY" ]; then
+        mkdir -p "$(dirname "$VENV")"
+        # without pip: a second, not 10; pip is bootstrapped only if needed
+        "$PY" -m venv --system-site-packages --without-pip "$VENV" >/dev/null 2>&1 ||
+            venv_fail "cannot create the virtual environment $VENV ($PY -m venv --system-site-packages $VENV failed)"
+        echo "deps: created the virtual environment $VENV ($PY -m venv --system-site-packages; remove it to undo)"
+    fi
+    vmissing=""
+    for p in $venv_pkgs; do
+        "$VPY" -c "import $p" 2>/dev/null || vmissing="$vmissing $p"
+    done
+    if [ -z "$vmissing" ]; then
+        echo "deps: Python packages present in $VENV:$(printf ' %s' $venv_pkgs)"
+    else
+        echo "deps: installing into $VENV with its pip:$vmissing"
+        "$VPY" -m pip --version >/dev/null 2>&1 ||
+            "$VPY" -m ensurepip --default-pip >/dev/null 2>&1 ||
+            venv_fail "cannot give $VENV a pip ($VPY -m ensurepip failed)"
+        "$VPY" -m pip install -q --disable-pip-version-check $vmissing ||
+            venv_fail "pip install into $VENV failed for:$vmissing"
+        echo "deps: installed into $VENV:$vmissing"
+    fi
+fi
+exit 0

@@ -35,9 +35,9 @@ static void usage(FILE *f)
 "  --pixel X,Y             the pixel (default 0,0)\n"
 "  --dimension D           which 2D dimension, 0..1023 (default 0)\n"
 "  --no-shuffle            ZT_FLAG_NO_SHUFFLE\n"
-"  --highlight K           draw samples 0..K-1 larger, in red, numbered by\n"
-"                          size (sample 0 largest): the order the sampler\n"
-"                          hands the points out in, 0..spp (default 0)\n"
+"  --highlight K           draw samples 0..K-1 in red, sample 0 twice as\n"
+"                          large: where the sampler's first samples fall,\n"
+"                          0..spp (default 0)\n"
 "  --image-size PX         the PNG is PX x PX pixels, 64..8192 (default 512)\n"
 "  --grid A                overlay the elementary intervals of shape\n"
 "                          2^-A (wide) x 2^-(m-A) (high), 0 <= A <= m;\n"
@@ -274,10 +274,9 @@ int main(int argc, char **argv)
         int r = size >= 512 ? 3 : 2;
         for (k = highlight; k < n; k++)
             dot(rgb, (int)size, pts[k].x, pts[k].y, r, ink);
-        /* the first K samples on top, sample 0 the largest */
+        /* the first K samples on top, sample 0 twice as large */
         for (k = highlight - 1; k >= 0; k--)
-            dot(rgb, (int)size, pts[k].x, pts[k].y,
-                r + 1 + (int)(r * (highlight - k) / (highlight > 0 ? highlight : 1)), red);
+            dot(rgb, (int)size, pts[k].x, pts[k].y, k == 0 ? 2 * r + 2 : r + 1, red);
     }
     outfiles_init(&out);
     tmp = outfiles_add(&out, output);
