@@ -8,19 +8,13 @@
 #include "internal.h"
 #include "pixel.h"
 
-static int valid(const zt_sampler *s)
-{
-    return s && s->magic == ZT_SAMPLER_MAGIC;
-}
-
-/* The per-sample calls (gets, zt_start_next_sample) check only for NULL:
- * like libarchive, the handle's magic is checked on every entry but the
- * hot ones, where a load and a branch are a noticeable part of a
- * 27-instruction cache hit. */
-static int valid_hot(const zt_sampler *s)
-{
-    return s != NULL;
-}
+/* The per-sample calls (gets, zt_start_next_sample) check the handle's
+ * magic too: one compare on the cache line the hit reads anyway. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ZT_LIKELY(c) __builtin_expect(!!(c), 1)
+#else
+#define ZT_LIKELY(c) (c)
+#endif
 
 /* Record and return a call's status. */
 static zt_status done(zt_sampler *s, zt_status st)
@@ -29,13 +23,14 @@ static zt_status done(zt_sampler *s, zt_status st)
     return st;
 }
 
-/* Move to sample index (>= 0) of a started pixel. */
+/* Move to sample index (>= 0) of a started pixel (s->sequential says how
+ * it was reached). */
 static void set_index(zt_sampler *s, int64_t index)
 {
     s->index = index;
     s->ready = index < s->opt.samples_per_pixel;
-    s->tag = s->ready ? zt_pixel_tag(index) : 0u;
-    s->slot = s->ready ? zt_pixel_slot(index) : 0u;
+    s->tag = s->ready ? zt_pixel_tag(index, s->sequential) : ZT_TAG_NONE;
+    s->slot = s->ready ? zt_pixel_slot(index, s->sequential) : 0u;
 }
 
 static void free_generic(zt_sampler *s)
@@ -62,6 +57,7 @@ zt_status zt_sampler_create(const zt_options *opt, zt_sampler **out)
     if (!s)
         return ZT_ERR_OUT_OF_MEMORY;
     s->magic = ZT_SAMPLER_MAGIC;
+    s->tag = ZT_TAG_NONE; /* no get before zt_start_pixel (tags are 0) */
     s->opt = o;
     s->mode = o.mode == ZT_MODE_PBRT3 ? &zt_mode_pbrt3 : &zt_mode_pixel;
     st = s->mode->create(s);
@@ -87,7 +83,7 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
     int k;
     zt_status st;
 
-    if (!valid(s) || !out)
+    if (!zt_valid(s) || !out)
         return ZT_ERR_INVALID_ARGUMENT;
     c = (zt_sampler *)malloc(sizeof *c);
     if (!c)
@@ -95,6 +91,9 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
     *c = *s;
     c->data = NULL;
     c->cache = NULL;
+    /* the clone's cache starts empty (its seed differs) */
+    memset(c->tag1, 0, sizeof c->tag1);
+    memset(c->tag2, 0, sizeof c->tag2);
     c->array_size[0] = c->array_size[1] = NULL;
     for (k = 0; k < 2; ++k) {
         size_t bytes = (size_t)(s->n_arrays[k] ? s->n_arrays[k] : 1) * sizeof(int32_t);
@@ -119,7 +118,7 @@ zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed, zt_sampler **out)
 
 void zt_sampler_destroy(zt_sampler *s)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return;
     s->mode->destroy(s);
     free_generic(s);
@@ -127,12 +126,12 @@ void zt_sampler_destroy(zt_sampler *s)
 
 zt_status zt_sampler_last_error(const zt_sampler *s)
 {
-    return valid(s) ? s->last_error : ZT_ERR_INVALID_ARGUMENT;
+    return zt_valid(s) ? s->last_error : ZT_ERR_INVALID_ARGUMENT;
 }
 
 int64_t zt_samples_per_pixel(const zt_sampler *s)
 {
-    return valid(s) ? s->opt.samples_per_pixel : -1;
+    return zt_valid(s) ? s->opt.samples_per_pixel : -1;
 }
 
 int32_t zt_round_count(const zt_sampler *s, int32_t n)
@@ -152,7 +151,7 @@ static zt_status request_array(zt_sampler *s, int kind, int32_t n)
 {
     int k = kind - 1;
     zt_status st;
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (s->started)
         return done(s, ZT_ERR_BAD_STATE);
@@ -189,7 +188,7 @@ zt_status zt_request_2d_array(zt_sampler *s, int32_t n)
 
 zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     s->started = 1;
     s->px = x;
@@ -215,7 +214,7 @@ static void reset_sample(zt_sampler *s)
 
 int zt_start_next_sample(zt_sampler *s)
 {
-    if (!valid_hot(s))
+    if (!zt_valid(s))
         return 0;
     if (!s->started) {
         done(s, ZT_ERR_BAD_STATE);
@@ -223,15 +222,17 @@ int zt_start_next_sample(zt_sampler *s)
     }
     reset_sample(s);
     s->sequential = 1;
-    if (s->index < s->opt.samples_per_pixel)
+    /* As pbrt-v3's ++currentPixelSampleIndex, past the end too (so that
+     * zt_sample_number equals its CurrentSampleNumber); saturating. */
+    if (s->index < INT64_MAX)
         set_index(s, s->index + 1);
-    done(s, ZT_OK);
+    s->last_error = ZT_OK;
     return s->ready;
 }
 
 int zt_set_sample_number(zt_sampler *s, int64_t index)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return 0;
     if (!s->started) {
         done(s, ZT_ERR_BAD_STATE);
@@ -268,40 +269,62 @@ static int32_t next_dim(zt_sampler *s, int k)
     return d;
 }
 
+/* A get that the cache cannot serve: checks, the counter, the mode. */
+static float get_1d_slow(zt_sampler *s)
+{
+    if (!in_sample(s))
+        return 0.0f;
+    return s->mode->get_1d(s, next_dim(s, 0));
+}
+
+static zt_float2 get_2d_slow(zt_sampler *s)
+{
+    zt_float2 zero = {0.0f, 0.0f};
+    if (!in_sample(s))
+        return zero;
+    return s->mode->get_2d(s, next_dim(s, 1));
+}
+
+/* A hit: dimension d < ZT_CACHE_DIMS whose tag is the current sample's
+ * (never so when the gets may not run: s->tag is then ZT_TAG_NONE, and in
+ * PBRT3 mode, whose tags stay 0). */
 float zt_get_1d(zt_sampler *s)
 {
-    const zt_cache *c;
-    int32_t d;
-    if (!valid_hot(s) || !in_sample(s))
+    uint32_t d;
+    if (!zt_valid(s))
         return 0.0f;
-    d = next_dim(s, 0);
-    c = s->cache;
-    if (c && d < ZT_CACHE_DIMS && c->tag1[d] == s->tag)
-        return c->v1[d][s->slot]; /* PIXEL: a block computed before */
-    return s->mode->get_1d(s, d);
+    d = (uint32_t)s->dim[0];
+    if (ZT_LIKELY(d < ZT_CACHE_DIMS && s->tag1[d] == s->tag)) {
+        s->dim[0] = (int32_t)d + 1;
+        s->last_error = ZT_OK;
+        return s->cache->v1[d][s->slot];
+    }
+    return get_1d_slow(s);
 }
 
 zt_float2 zt_get_2d(zt_sampler *s)
 {
-    zt_float2 zero = {0.0f, 0.0f}, v;
-    const zt_cache *c;
-    int32_t d;
-    if (!valid_hot(s) || !in_sample(s))
+    uint32_t d;
+    if (!zt_valid(s)) {
+        zt_float2 zero = {0.0f, 0.0f};
         return zero;
-    d = next_dim(s, 1);
-    c = s->cache;
-    if (c && d < ZT_CACHE_DIMS && c->tag2[d] == s->tag) {
-        v.x = c->x2[d][s->slot]; /* PIXEL: a block computed before */
-        v.y = c->y2[d][s->slot];
+    }
+    d = (uint32_t)s->dim[1];
+    if (ZT_LIKELY(d < ZT_CACHE_DIMS && s->tag2[d] == s->tag)) {
+        zt_float2 v;
+        s->dim[1] = (int32_t)d + 1;
+        s->last_error = ZT_OK;
+        v.x = s->cache->x2[d][s->slot];
+        v.y = s->cache->y2[d][s->slot];
         return v;
     }
-    return s->mode->get_2d(s, d);
+    return get_2d_slow(s);
 }
 
 static const void *get_array(zt_sampler *s, int kind, int32_t n)
 {
     int k = kind - 1;
-    if (!valid(s))
+    if (!zt_valid(s))
         return NULL;
     if (!s->started) {
         s->last_error = ZT_ERR_BAD_STATE;
@@ -328,7 +351,7 @@ const zt_float2 *zt_get_2d_array(zt_sampler *s, int32_t n)
 
 zt_status zt_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (!out || dim < 0)
         return done(s, ZT_ERR_INVALID_ARGUMENT);
@@ -339,7 +362,7 @@ zt_status zt_pixel_1d(zt_sampler *s, int32_t dim, float *out)
 
 zt_status zt_pixel_2d(zt_sampler *s, int32_t dim, zt_float2 *out)
 {
-    if (!valid(s))
+    if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
     if (!out || dim < 0)
         return done(s, ZT_ERR_INVALID_ARGUMENT);
