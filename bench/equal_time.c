@@ -30,7 +30,7 @@
 #include "scene.h"
 #include "spectrum.h"
 
-#define ET_ROUNDS 5
+#define ET_ROUNDS 7
 #define ET_SAMPLERS 3
 #define ET_SPPS 2
 #define BN_SPPS 5

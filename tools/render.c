@@ -259,7 +259,7 @@ static int render_zt(const zt_scene *sc, int kind, int spp, int n,
     if (options & RENDER_NO_SHUFFLE)
         o.flags |= ZT_FLAG_NO_SHUFFLE;
     if (options & RENDER_BLUE_NOISE)
-        o.flags |= RENDER_ZT_FLAG_BLUE_NOISE;
+        o.flags |= ZT_FLAG_BLUE_NOISE;
     if (kind == SAMPLER_PBRT3) {
         o.mode = ZT_MODE_PBRT3;
     } else {

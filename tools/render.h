@@ -38,11 +38,6 @@ const char *sampler_kind_name(int kind);
    ZT_FLAG_NO_SHUFFLE: the zt samplers only.  RENDER_BLUE_NOISE sets
    ZT_FLAG_BLUE_NOISE: pixel-owen and pixel-xor only. */
 enum { RENDER_NO_SHUFFLE = 1, RENDER_BLUE_NOISE = 2 };
-/* ZT_FLAG_BLUE_NOISE (SPEC.md "Version 1.1"): the value of the library's
-   flag, named here so that the tools build against a header that does
-   not have it yet (such a library refuses the bit: INVALID_ARGUMENT). */
-#define RENDER_ZT_FLAG_BLUE_NOISE 8u
-
 /* Render every pixel with spp samples (rounded to a power of two for the zt
    samplers), light_samples light samples per camera sample; estimate[w*h]
    row-major. seed picks an independent randomisation (PBRT3: clone per

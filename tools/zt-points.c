@@ -459,9 +459,7 @@ static int dump_sampler(const request *r, const char *npy, long max_mib)
     }
     st = zt_sampler_create(&o, &s);
     if (st != ZT_OK) {
-        fprintf(stderr, "%s: zt_sampler_create: %s%s\n", prog, zt_status_string(st),
-                (r->flags & 8u) && st == ZT_ERR_INVALID_ARGUMENT
-                    ? " (this libzerotwo may not know ZT_FLAG_BLUE_NOISE)" : "");
+        fprintf(stderr, "%s: zt_sampler_create: %s\n", prog, zt_status_string(st));
         goto done;
     }
     if (r->mode == ZT_MODE_PBRT3 && r->seed != 0) {
@@ -761,7 +759,7 @@ int main(int argc, char **argv)
     if (no_shuffle)
         r.flags |= ZT_FLAG_NO_SHUFFLE;
     if (blue_noise)
-        r.flags |= 8u; /* ZT_FLAG_BLUE_NOISE (SPEC.md 1.1), by value until the header has it */
+        r.flags |= ZT_FLAG_BLUE_NOISE;
     if (r.mode == ZT_MODE_PIXEL && sampled_set)
         return bad("--sampled-dimensions is for --mode pbrt3%s", "");
     if (r.mode == ZT_MODE_PBRT3 && blue_noise)

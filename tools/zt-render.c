@@ -327,10 +327,8 @@ int main(int argc, char **argv)
     cpu = cpu_seconds() - c0;
     wall = now_seconds() - t0;
     if (st != 0) {
-        fprintf(stderr, "%s: rendering with %s%s failed: %s%s\n", prog, sampler,
-                blue_noise ? " --blue-noise" : "", zt_status_string(st),
-                blue_noise && st == ZT_ERR_INVALID_ARGUMENT
-                    ? " (this libzerotwo may not know ZT_FLAG_BLUE_NOISE)" : "");
+        fprintf(stderr, "%s: rendering with %s%s failed: %s\n", prog, sampler,
+                blue_noise ? " --blue-noise" : "", zt_status_string(st));
         goto done;
     }
 

@@ -173,12 +173,11 @@ grep -Eq ' lf_ratio=[0-9]' "$tmp/line" || fail "no lf_ratio at 24x18: $(cat "$tm
     fail "--spectrum run failed"
 head -1 "$tmp/sp.csv" | grep -q '^rho_lo,rho_hi,mean_power,bins$' || fail "spectrum CSV header: $(head -1 "$tmp/sp.csv")"
 [ "$(wc -l <"$tmp/sp.csv")" -gt 10 ] || fail "spectrum CSV too short"
-# --blue-noise: the flag reaches the library (ZT_FLAG_BLUE_NOISE, SPEC.md
-# 1.1); until the library has it, zt_sampler_create refuses the bit
+# --blue-noise: the flag reaches the library (ZT_FLAG_BLUE_NOISE)
 if "$bin/zt-render" --size 32x24 --spp 4 --blue-noise --output "$tmp/bn" --quiet >"$tmp/line" 2>"$tmp/err"; then
     grep -q '^sampler=pixel-owen-bn spp=4 ' "$tmp/line" || fail "blue-noise line: $(cat "$tmp/line")"
 else
-    fail "zt-render --blue-noise failed (does libzerotwo have ZT_FLAG_BLUE_NOISE yet?): $(cat "$tmp/err")"
+    fail "zt-render --blue-noise failed: $(cat "$tmp/err")"
 fi
 
 "$bin/zt-pattern" --spp 32 --grid 2 --output "$tmp/p.png" >"$tmp/line" || fail "zt-pattern run failed"

@@ -17,10 +17,6 @@
  * standard deviations) is wanted; the RMSE with the flag at most 1.05
  * times the RMSE without (the per-pixel point sets are Owen-scrambled
  * nets either way; the pooled RMSE's own noise is below 1%).
- *
- * ZT_FLAG_BLUE_NOISE (8u) is used by value: the header may not have the
- * name yet (then zt_sampler_create refuses the bit and this test fails,
- * saying so).
  */
 #include <math.h>
 #include <stdio.h>
@@ -35,7 +31,6 @@
 #define W 128
 #define H 128
 #define SEEDS 4
-#define FLAG_BLUE_NOISE 8u
 #define PI 3.14159265358979323846
 
 /* the edge of pixel (px, py): normal (cos t, sin t), offset d from the
@@ -98,7 +93,7 @@ static double measure(int spp, uint32_t flags, double *power)
         o.flags = flags;
         st = zt_sampler_create(&o, &s);
         CHECK(st == ZT_OK, "zt_sampler_create with flags %u: %s%s", flags, zt_status_string(st),
-              flags ? " (is ZT_FLAG_BLUE_NOISE in this libzerotwo yet?)" : "");
+              "");
         if (st != ZT_OK)
             return -1.0;
         for (py = 0; py < H; py++)
@@ -158,7 +153,7 @@ int main(void)
         }
     fprintf(stderr, "%4s %12s %12s %12s %12s\n", "spp", "lf ratio", "lf ratio bn", "RMSE", "RMSE bn");
     for (k = 0; k < 5; k++) {
-        double mw = measure(spps[k], 0u, pw), mb = measure(spps[k], FLAG_BLUE_NOISE, pb);
+        double mw = measure(spps[k], 0u, pw), mb = measure(spps[k], ZT_FLAG_BLUE_NOISE, pb);
         double rw = spectrum_low_freq_ratio(pw, W, H), rb;
         CHECK(fabs(rw - 1.0) <= 0.2, "spp %d without the flag: low-frequency ratio %.3f, wanted 1 +- 0.2",
               spps[k], rw);
