@@ -36,7 +36,7 @@ demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
        venv_required=0 ;;
 bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
        venv_pkgs="numpy scipy matplotlib" ;;
-all)   apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev python3-venv"
+all)   apt_pkgs="$apt_pkgs cmake clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev python3-venv"
        py_pkgs="pytest numpy"
        venv_pkgs="numpy scipy matplotlib" ;;
 *) echo "usage: $0 [test|demo|bench|all]" >&2; exit 2 ;;
