@@ -23,12 +23,14 @@ start=$(date +%s)
 say() { printf 'demo [%4ds] %s\n' "$(($(date +%s) - start))" "$*" >&2; }
 
 # OpenEXR and libpng (installs them as root, otherwise says how and
-# stops); numpy and matplotlib for the plots, in $B/venv (not fatal).
+# stops); numpy and matplotlib for the plots, in $B/venv or $VENV (not
+# fatal).
 sh scripts/deps.sh demo >&2 || {
     echo "demo: install the packages above, then run make demo again" >&2
     exit 1
 }
-PY="$B/venv/bin/python"
+VENV=${VENV:-$B/venv}
+PY="$VENV/bin/python"
 have_py=0
 "$PY" -c "import numpy, matplotlib" 2>/dev/null && have_py=1
 say "building the tools"
@@ -259,7 +261,7 @@ if [ $have_py -eq 1 ] && [ $bn -eq 1 ]; then
         --side "$OUT/blue-noise-4spp-errors.png" --plot "$OUT/blue-noise-4spp-spectra.png" >&2 &&
         echo "blue noise pictures: $OUT/blue-noise-4spp-errors.png, $OUT/blue-noise-4spp-spectra.png" >>"$summary"
 elif [ $have_py -eq 0 ]; then
-    echo "blue noise pictures: skipped (numpy and matplotlib are not in $B/venv)" >>"$summary"
+    echo "blue noise pictures: skipped (numpy and matplotlib are not in $VENV)" >>"$summary"
 else
     echo "blue noise pictures: skipped (no ZT_FLAG_BLUE_NOISE)" >>"$summary"
 fi
