@@ -17,7 +17,8 @@
 # library is the one `make` builds, linked statically.
 
 BENCH_OPT  ?= -O3
-BENCH_PY   ?= python3
+# report.py runs in the build's venv ($(B)/venv, made by scripts/deps.sh)
+BENCH_RUN   = sh bench/run_report.sh $(B)
 # more report.py arguments, e.g. BENCH_REPORT_ARGS="--commit abc123"
 BENCH_REPORT_ARGS ?=
 BENCH_SRC  := bench/main.c bench/common.c bench/fit.c bench/speed.c bench/speed_pbrt3.c \
@@ -45,13 +46,13 @@ CHECK_TESTS += $(BENCH_TESTS)
 
 .PHONY: bench bench-check bench-quick bench-publish
 bench: $(BENCH_BIN) $(B)/libzerotwo.so
-	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out
+	$(BENCH_RUN) $(BENCH_ARGS) --out bench/out
 
 bench-check: $(BENCH_BIN) $(B)/libzerotwo.so
-	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out --check
+	$(BENCH_RUN) $(BENCH_ARGS) --out bench/out --check
 
 bench-quick: $(BENCH_BIN) $(B)/libzerotwo.so
-	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out $(B)/bench/quick --quick
+	$(BENCH_RUN) $(BENCH_ARGS) --out $(B)/bench/quick --quick
 
 bench-publish: $(BENCH_BIN) $(B)/libzerotwo.so
-	$(BENCH_PY) bench/report.py $(BENCH_ARGS) --out bench/out --publish
+	$(BENCH_RUN) $(BENCH_ARGS) --out bench/out --publish

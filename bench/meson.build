@@ -19,17 +19,17 @@ foreach t : ['test_bench_integrands', 'test_bench_fit']
   test(t, exe)
 endforeach
 
-bench_py = find_program('python3')
+bench_sh = find_program('sh')
 bench_flags = '-std=c99 -ffp-contract=off -O3 -g (meson optimization=3, ' + \
   'warning_level=3, werror) ' + ' '.join(get_option('c_args'))
-bench_args = [files('report.py'), '--bin', bench_exe,
+bench_args = [files('run_report.sh'), meson.project_build_root(), '--bin', bench_exe,
   '--lib', zerotwo.get_shared_lib(), '--cc', ' '.join(cc.cmd_array()),
   '--cflags', bench_flags, '--build', 'meson',
   '--libflags', '-std=c99 -ffp-contract=off, optimization=' + get_option('optimization') +
   ', debug=' + get_option('debug').to_string() + ', b_ndebug=' + get_option('b_ndebug')]
-run_target('bench', command : [bench_py] + bench_args +
+run_target('bench', command : [bench_sh] + bench_args +
   ['--out', meson.project_source_root() / 'bench' / 'out'])
-run_target('bench-check', command : [bench_py] + bench_args +
+run_target('bench-check', command : [bench_sh] + bench_args +
   ['--out', meson.project_source_root() / 'bench' / 'out', '--check'])
-run_target('bench-quick', command : [bench_py] + bench_args +
+run_target('bench-quick', command : [bench_sh] + bench_args +
   ['--out', meson.project_build_root() / 'bench-quick', '--quick'])

@@ -7,7 +7,7 @@ man3_pages = files('man3/zerotwo.3', 'man3/zt_get_1d.3',
   'man3/zt_status_string.3')
 man_pages = man3_pages + files('man7/zerotwo.7')
 # The tools' pages, whichever exist.
-foreach p : ['man1/zt-pattern.1', 'man1/zt-render.1']
+foreach p : ['man1/zt-pattern.1', 'man1/zt-points.1', 'man1/zt-render.1']
   if fs.exists(p)
     man_pages += files(p)
   endif

@@ -19,9 +19,6 @@ test('tools-blue-noise', executable('test_blue_noise', 'tests/test_blue_noise.c'
 
 zt_points = executable('zt-points', 'zt-points.c',
   dependencies : tools_core_dep, install : true)
-# Its page, until man/meson.build lists it with the other man1 pages
-# (then this line goes): make installs every page under man/.
-install_man('../man/man1/zt-points.1')
 check_points = executable('check_points', 'tests/check_points.c',
   dependencies : [zerotwo_static_dep, libm])
 test('tools-points', find_program('sh'),
