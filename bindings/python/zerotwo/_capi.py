@@ -1,75 +1,33 @@
 """The C side of the bindings: finding libzerotwo, its types, and ONE
 declaration table that sets argtypes, restype and an error check for every
 function the library exports (lib/zerotwo.map).  Nothing here allocates
-per sample; the public API lives in zerotwo/__init__.py.
+per sample; the public API lives in the other modules.
 """
 import ctypes
 import ctypes.util
 import os
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-__all__ = ["ZeroTwoError", "lib", "library_path", "DECLARATIONS",
-           "ZtOptions", "ZtFloat2", "ZtSampler", "ZtSamplerP", "LOG_FN"]
+from . import _errors
+from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ERR_UNSUPPORTED, OK, ZeroTwoError
 
-# Status codes, as numbered in zerotwo.h (never renumbered).
-OK = 0
-ERR_INVALID_ARGUMENT = 1
-ERR_OUT_OF_MEMORY = 2
-ERR_TOO_LARGE = 3
-ERR_BAD_STATE = 4
-ERR_ARRAY_MISMATCH = 5
-ERR_UNSUPPORTED = 6
-
-STATUS_NAMES = {
-    OK: "ZT_OK",
-    ERR_INVALID_ARGUMENT: "ZT_ERR_INVALID_ARGUMENT",
-    ERR_OUT_OF_MEMORY: "ZT_ERR_OUT_OF_MEMORY",
-    ERR_TOO_LARGE: "ZT_ERR_TOO_LARGE",
-    ERR_BAD_STATE: "ZT_ERR_BAD_STATE",
-    ERR_ARRAY_MISMATCH: "ZT_ERR_ARRAY_MISMATCH",
-    ERR_UNSUPPORTED: "ZT_ERR_UNSUPPORTED",
-}
-
-
-class ZeroTwoError(Exception):
-    """A zt_status other than ZT_OK.
-
-    .status    the zt_status number (zerotwo.ERR_*)
-    .message   the library's own sentence for it (zt_status_string)
-    .function  the C function (or Python method) that failed
-    .detail    extra words from the bindings, or None
-    """
-
-    def __init__(self, status, function=None, detail=None):
-        self.status = int(status)
-        self.function = function
-        self.detail = detail
-        self.message = status_string(self.status)
-        text = "%s (%s)" % (self.message, STATUS_NAMES.get(self.status, "status %d" % self.status))
-        if detail:
-            text = "%s: %s" % (detail, text)
-        if function:
-            text = "%s: %s" % (function, text)
-        super().__init__(text)
-
-    def __reduce__(self):  # picklable (multiprocessing): rebuilt from its parts
-        return (type(self), (self.status, self.function, self.detail))
-
-    @property
-    def name(self):
-        return STATUS_NAMES.get(self.status, "status %d" % self.status)
-
+__all__ = ["lib", "library_path", "DECLARATIONS", "OPTIONAL", "has", "require",
+           "candidates", "buffer_address", "ZtOptions", "ZtFloat2", "ZtSampler",
+           "ZtSamplerP", "LOG_FN", "SONAME", "ENV"]
 
 # ------------------------------------------------------------------ types
 
+
 class ZtSampler(ctypes.Structure):
     """struct zt_sampler: opaque; only POINTER(ZtSampler) crosses."""
-    _fields_ = []
+    _fields_: List[Tuple[str, Any]] = []
 
 
 ZtSamplerP = ctypes.POINTER(ZtSampler)
 
 
 class ZtFloat2(ctypes.Structure):
+    """zt_float2 {float x, y}."""
     _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float)]
 
 
@@ -77,7 +35,7 @@ LOG_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p)
 
 
 class ZtOptions(ctypes.Structure):
-    # The layout of zerotwo.h's zt_options (no padding holes).
+    """zt_options, the layout of zerotwo.h (no padding holes)."""
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("mode", ctypes.c_int32),
@@ -92,36 +50,44 @@ class ZtOptions(ctypes.Structure):
     ]
 
 
-_FORMATS = {"f": ("f", "<f", "=f"), "I": ("I", "<I", "=I")}
-_KIND = {"f": "float32", "I": "uint32"}
+# Buffer formats (struct module codes) of each item kind: "f" float32,
+# "I" uint32, "i" int32, "q" int64.
+_FORMATS = {"f": ("f", "<f", "=f"), "I": ("I", "<I", "=I"),
+            "i": ("i", "<i", "=i"), "q": ("q", "<q", "=q", "l", "<l", "=l")}
+_KIND = {"f": "float32", "I": "uint32", "i": "int32", "q": "int64"}
+_SIZE = {"f": 4, "I": 4, "i": 4, "q": 8}
 
 
-def buffer_address(obj, count, shapes=None, fmt="f"):
-    """Address of `obj`, a writable C-contiguous buffer of 4-byte items of
-    kind `fmt` ("f" float32, "I" uint32) holding `count` items (any count
-    when None), shaped as one of `shapes` (any when None); None for an
-    empty buffer.  ZeroTwoError(ZT_ERR_INVALID_ARGUMENT) otherwise."""
+def buffer_address(obj: Any, count: Optional[int], shapes: Optional[Sequence[tuple]] = None,
+                   fmt: str = "f", writable: bool = True) -> Optional[int]:
+    """Address of `obj`, a (writable) C-contiguous buffer of items of kind
+    `fmt` ("f" float32, "I" uint32, "i" int32, "q" int64) holding `count`
+    items (any count when None), shaped as one of `shapes` (any when None);
+    None for an empty buffer.  InvalidArgumentError otherwise."""
+    size = _SIZE[fmt]
     try:
         mv = memoryview(obj)
     except TypeError:
         raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out must be a %s buffer, not %s"
                            % (_KIND[fmt], type(obj).__name__)) from None
     with mv:
-        if mv.format not in _FORMATS[fmt] or mv.itemsize != 4:
+        if mv.format not in _FORMATS[fmt] or mv.itemsize != size:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out must hold %s values, not format %r"
                                % (_KIND[fmt], mv.format))
-        if mv.readonly:
+        if writable and mv.readonly:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out is read-only")
         if not mv.c_contiguous:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out is not C-contiguous")
-        if count is not None and mv.nbytes != 4 * count:
+        if count is not None and mv.nbytes != size * count:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out holds %d values, %d needed"
-                               % (mv.nbytes // 4, count))
+                               % (mv.nbytes // size, count))
         if shapes is not None and tuple(mv.shape) not in shapes:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out has shape %s, expected %s"
                                % (tuple(mv.shape), " or ".join(str(s) for s in shapes)))
         if mv.nbytes == 0:
             return None
+        if mv.readonly:  # an input: from_buffer needs a writable one
+            raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "the buffer is read-only")
     # The ctypes view lives only for this line; `obj` (held by the caller)
     # keeps the memory alive for the C call.
     return ctypes.addressof(ctypes.c_char.from_buffer(obj))
@@ -131,15 +97,27 @@ class FloatOut:
     """argtype of `float *` and `zt_float2 *` outputs: a writable,
     C-contiguous float32 buffer (numpy array, array.array('f'), ctypes
     array of c_float), checked here, or a ctypes.c_void_p address (taken
-    as is: zerotwo/__init__.py passes one after its own checks).  Anything
-    else raises ctypes.ArgumentError.  The size is the caller's to check."""
+    as is: the modules of the package pass one after their own checks).
+    Anything else raises ctypes.ArgumentError.  The size is the caller's
+    to check."""
     fmt = "f"
+    writable = True
 
     @classmethod
-    def from_param(cls, obj):
+    def from_param(cls, obj: Any) -> Any:
+        """What to pass for `obj`: its address, or for a read-only input a
+        copy (which ctypes keeps alive for the call)."""
         if type(obj) is ctypes.c_void_p:  # an address the caller vouches for
             return obj
-        return ctypes.c_void_p(buffer_address(obj, None, None, cls.fmt))
+        if not cls.writable:
+            try:
+                with memoryview(obj) as mv:
+                    if (mv.readonly and mv.format in _FORMATS[cls.fmt]
+                            and mv.itemsize == _SIZE[cls.fmt] and mv.c_contiguous):
+                        return (ctypes.c_char * mv.nbytes).from_buffer_copy(mv)
+            except TypeError:
+                pass  # not a buffer: buffer_address says so below
+        return ctypes.c_void_p(buffer_address(obj, None, None, cls.fmt, cls.writable))
 
 
 class U32Out(FloatOut):
@@ -147,31 +125,51 @@ class U32Out(FloatOut):
     fmt = "I"
 
 
+class I32In(FloatOut):
+    """argtype of `const int32_t *` inputs (numpy int32, array.array('i'))."""
+    fmt = "i"
+    writable = False
+
+
+class I64In(FloatOut):
+    """argtype of `const int64_t *` inputs (numpy int64, array.array('q'))."""
+    fmt = "q"
+    writable = False
+
+
 # ------------------------------------------------------------ the library
 
 SONAME = "libzerotwo.so.1"
 ENV = "ZEROTWO_LIBRARY"
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def _repo_root():
+def _repo_root() -> Optional[str]:
     """The source tree this package sits in (bindings/python/zerotwo), or
     None when installed elsewhere."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    root = os.path.dirname(os.path.dirname(os.path.dirname(here)))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
     if os.path.isfile(os.path.join(root, "lib", "zerotwo.map")) and \
             os.path.isfile(os.path.join(root, "include", "zerotwo.h")):
         return root
     return None
 
 
-def candidates():
-    """Where the library is looked for, in order: (label, path-or-name)."""
+def candidates() -> List[Tuple[str, str]]:
+    """Where the library is looked for, in order: (label, path-or-name).
+
+    $ZEROTWO_LIBRARY when set and not empty (then nothing else); the
+    package's own copy (a wheel carries one); the build trees of the
+    source tree the package sits in; ctypes.util.find_library; the
+    dynamic loader."""
     out = []
     env = os.environ.get(ENV)
-    if env:
+    if env:  # an empty value counts as unset
         path = os.path.join(env, SONAME) if os.path.isdir(env) else env
         out.append(("$%s" % ENV, os.path.abspath(path)))
         return out  # named explicitly: nothing else is tried
+    own = os.path.join(HERE, SONAME)
+    if os.path.exists(own):
+        out.append(("the package's own copy", own))
     root = _repo_root()
     if root:
         for d in ("build-make", "build"):
@@ -183,7 +181,7 @@ def candidates():
     return out
 
 
-def _mapped_path(handle, name):
+def _mapped_path(handle: ctypes.CDLL, name: str) -> str:
     """The file the loader picked for `name` (Linux: /proc/self/maps
     holds the mapping of zt_version's address), else `name` itself."""
     addr = ctypes.cast(handle.zt_version, ctypes.c_void_p).value
@@ -199,7 +197,7 @@ def _mapped_path(handle, name):
     return name
 
 
-def _load():
+def _load() -> Tuple[ctypes.CDLL, str]:
     tried = []
     for label, path in candidates():
         if os.sep in path and not os.path.exists(path):
@@ -222,29 +220,32 @@ def _load():
     raise ImportError(
         "zerotwo: cannot load libzerotwo (%s). Tried, in order:\n  %s\n"
         "Set %s to the library file (e.g. build-make/%s) or its directory, "
-        "build the tree (make / meson), or install the library."
+        "build the tree (make / meson), install the library, or install the "
+        "package from a wheel (pip install . at the top of the source tree), "
+        "which carries its own copy."
         % (SONAME, "\n  ".join(tried), ENV, SONAME))
 
 
 lib, library_path = _load()
 
 
-def status_string(status):
+def status_string(status: int) -> str:
+    """zt_status_string(status), decoded."""
     return lib.zt_status_string(status).decode("utf-8", "replace")
 
 
 # ---------------------------------------------------------- error checks
 
-def _check_status(result, func, args):
+def _check_status(result: int, func: Any, args: tuple) -> int:
     if result != OK:
         raise ZeroTwoError(result, func.__name__)
     return result
 
 
-def _check_last_error_if(zero):
+def _check_last_error_if(zero: Callable[[Any], bool]) -> Callable[[Any, Any, tuple], Any]:
     """For calls whose failure value is also a normal value (zt_get_1d's
     0.0f, zt_start_next_sample's 0): on that value, ask last_error."""
-    def check(result, func, args):
+    def check(result: Any, func: Any, args: tuple) -> Any:
         if zero(result):
             st = lib.zt_sampler_last_error(args[0])
             if st != OK:
@@ -253,19 +254,19 @@ def _check_last_error_if(zero):
     return check
 
 
-def _check_pointer(result, func, args):
+def _check_pointer(result: Any, func: Any, args: tuple) -> Any:
     if not result:
         raise ZeroTwoError(lib.zt_sampler_last_error(args[0]), func.__name__)
     return result
 
 
-def _check_spp(result, func, args):
+def _check_spp(result: int, func: Any, args: tuple) -> int:
     if result < 0:
         raise ZeroTwoError(ERR_INVALID_ARGUMENT, func.__name__)
     return result
 
 
-def _check_round(result, func, args):
+def _check_round(result: int, func: Any, args: tuple) -> int:
     if result < 0:
         n = args[1]
         raise ZeroTwoError(ERR_TOO_LARGE if n > 0 else ERR_INVALID_ARGUMENT,
@@ -273,19 +274,20 @@ def _check_round(result, func, args):
     return result
 
 
-def _check_none(result, func, args):
-    """No failure value (void, last_error, or strings never NULL by
-    contract, decoded by the caller)."""
+def _check_none(result: Any, func: Any, args: tuple) -> Any:
+    """No failure value (void, last_error, -1 for "no sample", or strings
+    never NULL by contract, decoded by the caller)."""
     return result
 
 
 _u32, _i32, _i64, _u64 = ctypes.c_uint32, ctypes.c_int32, ctypes.c_int64, ctypes.c_uint64
 _S = ZtSamplerP
 _status = ctypes.c_int32  # zt_status
+_size = ctypes.c_size_t
 
 # name: (restype, argtypes, errcheck).  Exactly the symbols of
 # lib/zerotwo.map (tests/python/test_capi.py holds the two together).
-DECLARATIONS = {
+DECLARATIONS: Dict[str, Tuple[Any, List[Any], Callable[..., Any]]] = {
     "zt_version": (ctypes.c_uint, [], _check_none),
     "zt_version_string": (ctypes.c_char_p, [], _check_none),
     "zt_status_string": (ctypes.c_char_p, [_status], _check_none),
@@ -312,18 +314,53 @@ DECLARATIONS = {
     "zt_van_der_corput_u32": (_status, [_u32, _u32, U32Out], _check_status),
     "zt_sobol02_u32": (_status, [_u32, _u32, _u32, U32Out], _check_status),
     "zt_sobol02_owen": (_status, [_u32, _u64, FloatOut], _check_status),
+    # ZEROTWO_1.1
+    "zt_sample_1d": (_status, [_S, _i32, _i32, _i64, _i32, ctypes.POINTER(ctypes.c_float)],
+                     _check_status),
+    "zt_sample_2d": (_status, [_S, _i32, _i32, _i64, _i32, ctypes.POINTER(ZtFloat2)],
+                     _check_status),
+    "zt_sample_1d_many": (_status, [_S, _size, I32In, I32In, I64In, I32In, FloatOut],
+                          _check_status),
+    "zt_sample_2d_many": (_status, [_S, _size, I32In, I32In, I64In, I32In, FloatOut],
+                          _check_status),
+    "zt_sample_number": (_i64, [_S], _check_none),
 }
 
+# Added in 1.1: a 1.0 library still loads (the calls that need these then
+# say so, through require()).
+OPTIONAL = frozenset(["zt_sample_1d", "zt_sample_2d", "zt_sample_1d_many",
+                      "zt_sample_2d_many", "zt_sample_number"])
 
-def _declare():
-    missing = [n for n in DECLARATIONS if not hasattr(lib, n)]
+
+def has(name: str) -> bool:
+    """Whether the loaded library exports `name` (declared here)."""
+    return name in _DECLARED
+
+
+def require(name: str, where: str) -> None:
+    """ZeroTwoError(ERR_UNSUPPORTED) unless the loaded library has `name`."""
+    if name not in _DECLARED:
+        raise ZeroTwoError(ERR_UNSUPPORTED, where,
+                           "the loaded libzerotwo %s (%s) lacks %s, added in 1.1"
+                           % (lib.zt_version_string().decode(), library_path, name))
+
+
+_DECLARED = set()
+
+
+def _declare() -> None:
+    missing = [n for n in DECLARATIONS if not hasattr(lib, n) and n not in OPTIONAL]
     if missing:
         raise ImportError("zerotwo: %s lacks %s" % (library_path, ", ".join(missing)))
     for name, (restype, argtypes, errcheck) in DECLARATIONS.items():
+        if not hasattr(lib, name):
+            continue
         f = getattr(lib, name)
         f.restype = restype
         f.argtypes = argtypes
         f.errcheck = errcheck
+        _DECLARED.add(name)
 
 
 _declare()
+_errors.status_text = status_string

@@ -1,0 +1,103 @@
+"""Argument checks shared by the modules: Python ints into the C types
+(out of range: the status the library gives for counts), and the buffers
+that bulk calls fill."""
+import array
+import ctypes
+import operator
+from typing import Any, Optional, Sequence, Tuple
+
+from . import _capi
+from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ZeroTwoError
+
+try:
+    import numpy as np
+except ImportError:  # everything but the numpy-only calls still works
+    np = None  # type: ignore[assignment]
+
+INT32 = (-(1 << 31), (1 << 31) - 1)
+INT64_MAX = (1 << 63) - 1
+VOIDP_NULL = ctypes.c_void_p(None)
+
+
+def integer(v: Any, name: str, where: str) -> int:
+    """v as a Python int (anything with __index__), else TypeError."""
+    try:
+        return operator.index(v)
+    except TypeError:
+        raise TypeError("%s: %s must be an integer, not %s"
+                        % (where, name, type(v).__name__)) from None
+
+
+def int32(v: Any, name: str, where: str) -> int:
+    """An int32_t count: out of range is TOO_LARGE above, INVALID_ARGUMENT
+    below (the statuses the library gives for counts)."""
+    v = integer(v, name, where)
+    if v > INT32[1]:
+        raise ZeroTwoError(ERR_TOO_LARGE, where, "%s %d does not fit in int32_t" % (name, v))
+    if v < INT32[0]:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, v))
+    return v
+
+
+def coord(v: Any, name: str, where: str) -> int:
+    """An int32_t coordinate: out of range is INVALID_ARGUMENT."""
+    v = integer(v, name, where)
+    if not INT32[0] <= v <= INT32[1]:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, v))
+    return v
+
+
+def u32(v: Any, name: str, where: str, too_large: int = ERR_INVALID_ARGUMENT) -> int:
+    """A uint32_t: negative is INVALID_ARGUMENT, above 2^32-1 `too_large`."""
+    v = integer(v, name, where)
+    if v < 0:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d is negative" % (name, v))
+    if v > 0xFFFFFFFF:
+        raise ZeroTwoError(too_large, where, "%s %d does not fit in uint32_t" % (name, v))
+    return v
+
+
+def seed64(v: Any, where: str) -> int:
+    """A 64-bit seed: 0 .. 2^64-1, or a negative int taken as its two's
+    complement (pbrt-v3 passes an int: -1 is 0xFFFFFFFFFFFFFFFF)."""
+    v = integer(v, "seed", where)
+    if not -(1 << 63) <= v < (1 << 64):
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "seed %d does not fit in 64 bits" % v)
+    return v & 0xFFFFFFFFFFFFFFFF
+
+
+def new_buffer(count: int, shape: Tuple[int, ...], fmt: str = "f") -> Any:
+    """A new buffer of `count` 4-byte items: numpy (shaped) or array.array
+    (flat) without numpy."""
+    if np is not None:
+        return np.empty(shape, np.float32 if fmt == "f" else np.uint32)
+    return array.array(fmt, bytes(4 * count))
+
+
+def target(out: Any, count: int, shape: Tuple[int, ...], where: str,
+           fmt: str = "f") -> Tuple[Any, ctypes.c_void_p]:
+    """The buffer a bulk call fills and its address (a c_void_p): a new
+    buffer, or `out` once checked (a writable C-contiguous buffer of
+    `count` 4-byte values of kind `fmt`, shaped `shape` or flat)."""
+    if out is None:
+        buf = new_buffer(count, shape, fmt)
+        if not count:
+            return buf, VOIDP_NULL
+        return buf, ctypes.c_void_p(ctypes.addressof(ctypes.c_char.from_buffer(buf)))
+    shapes: Sequence[tuple] = (shape, (count,))
+    try:
+        addr = _capi.buffer_address(out, count, shapes, fmt)
+    except ZeroTwoError as e:
+        raise ZeroTwoError(e.status, where, e.detail) from None
+    return out, ctypes.c_void_p(addr)
+
+
+def need_numpy(where: str) -> None:
+    """ImportError unless numpy is there (for the numpy-only calls)."""
+    if np is None:
+        raise ImportError("zerotwo.%s needs numpy (pip install numpy)" % where)
+
+
+def optional_int(v: Optional[Any], name: str, where: str, default: int) -> int:
+    """`default` for None, else v as an int."""
+    return default if v is None else integer(v, name, where)

@@ -1,0 +1,165 @@
+"""zerotwo_build - the setuptools commands that put libzerotwo inside the
+wheel (named in [tool.setuptools.cmdclass] of both pyproject.toml files:
+the repository's top one and bindings/python/pyproject.toml).
+
+build_py compiles lib/*.c of the source tree this file sits in into
+zerotwo/libzerotwo.so.1 of the build, with the flags the Makefile gives
+the library (C99, -fPIC -fvisibility=hidden -DZT_BUILDING, no FMA
+contraction, the version script lib/zerotwo.map, soname libzerotwo.so.1):
+so the wheel's library has the symbols and the bits of the make build.
+CC, CFLAGS and LDFLAGS are honoured as a make build honours them (CFLAGS
+replaces -O2; the flags the bits depend on come last and stay).  No
+Python headers are needed: the package is ctypes only.
+
+bdist_wheel tags the wheel for the platform (it holds a native library)
+but not for a Python version or ABI: py3-none-<platform>.
+
+sdist adds the C sources, so that a wheel can be built from it; build
+and egg_info work in build-python/, not in build/ (meson's directory).
+"""
+import glob
+import os
+import shlex
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+from setuptools.command.build import build as _build
+from setuptools.command.build_py import build_py as _build_py
+from setuptools.command.egg_info import egg_info as _egg_info
+from setuptools.command.sdist import sdist as _sdist
+
+try:
+    from setuptools.command.bdist_wheel import bdist_wheel as _bdist_wheel
+except ImportError:  # setuptools < 70.1: the wheel package's
+    from wheel.bdist_wheel import bdist_wheel as _bdist_wheel  # type: ignore
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SONAME = "libzerotwo.so.1"
+
+# What the Makefile gives every library object and the link (Makefile:
+# ZT_CFLAGS and the $(B)/lib/%.o and $(SO_REAL) rules).
+OPT_DEFAULT = ["-O2"]
+REQUIRED_CFLAGS = ["-std=c99", "-ffp-contract=off", "-fPIC", "-fvisibility=hidden",
+                   "-DZT_BUILDING"]
+WARNINGS = ["-Wall", "-Wextra", "-Wpedantic"]  # not -Werror: a user's newer compiler
+
+
+def source_root():
+    """The source tree: the directory holding lib/ and include/, two levels
+    above this file (bindings/python/ of the repository or of an sdist)."""
+    root = os.path.dirname(os.path.dirname(HERE))
+    for need in ("lib/zerotwo.map", "include/zerotwo.h"):
+        if not os.path.isfile(os.path.join(root, need)):
+            raise RuntimeError("zerotwo_build: %s not found: the wheel is built from the "
+                               "zerotwo source tree (its lib/ and include/)"
+                               % os.path.join(root, need))
+    return root
+
+
+def _run(cmd, log):
+    log(" ".join(shlex.quote(c) for c in cmd))
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if p.stdout:
+        sys.stderr.write(p.stdout)
+    if p.returncode != 0:
+        raise RuntimeError("zerotwo_build: command failed (status %d): %s"
+                           % (p.returncode, " ".join(cmd)))
+
+
+def build_library(out_path, tmp_dir, log=print, jobs=None):
+    """Compile lib/*.c into the shared library `out_path` (objects in
+    tmp_dir).  Returns out_path."""
+    root = source_root()
+    cc = shlex.split(os.environ.get("CC") or "cc")
+    cflags = shlex.split(os.environ["CFLAGS"]) if os.environ.get("CFLAGS") else OPT_DEFAULT
+    ldflags = shlex.split(os.environ.get("LDFLAGS") or "")
+    include = ["-I" + os.path.join(root, "include")]
+    sources = sorted(glob.glob(os.path.join(root, "lib", "*.c")))
+    if not sources:
+        raise RuntimeError("zerotwo_build: no lib/*.c in %s" % root)
+    os.makedirs(tmp_dir, exist_ok=True)
+    objects = [os.path.join(tmp_dir, os.path.basename(s)[:-2] + ".o") for s in sources]
+    compile_cmds = [cc + WARNINGS + cflags + REQUIRED_CFLAGS + include + ["-c", s, "-o", o]
+                    for s, o in zip(sources, objects)]
+    with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
+        for f in [pool.submit(_run, c, log) for c in compile_cmds]:
+            f.result()
+    os.makedirs(os.path.dirname(out_path) or ".", exist_ok=True)
+    _run(cc + ["-shared"] + cflags + REQUIRED_CFLAGS + ["-Wl,-soname," + SONAME,
+          "-Wl,--version-script=" + os.path.join(root, "lib", "zerotwo.map"),
+          "-o", out_path] + objects + ldflags, log)
+    return out_path
+
+
+# setuptools' scratch directories: not build/ (meson's build directory in
+# the source tree) but build-python/ (ignored by git, as build-*/ is).
+BUILD_BASE = "build-python"
+
+
+class build(_build):
+    """build, in build-python/."""
+
+    def initialize_options(self):
+        super().initialize_options()
+        self.build_base = BUILD_BASE
+
+
+class egg_info(_egg_info):
+    """egg_info, in build-python/ (not beside the package)."""
+
+    def initialize_options(self):
+        super().initialize_options()
+        os.makedirs(BUILD_BASE, exist_ok=True)
+        self.egg_base = BUILD_BASE
+
+
+class build_py(_build_py):
+    """build_py, and libzerotwo.so.1 compiled into the package."""
+
+    def run(self):
+        super().run()
+        if getattr(self, "editable_mode", False):
+            self.announce("zerotwo_build: editable install: no bundled library (the "
+                          "package finds the build tree's or $ZEROTWO_LIBRARY)", 2)
+            return
+        out = os.path.join(self.build_lib, "zerotwo", SONAME)
+        tmp = os.path.join(self.get_finalized_command("build").build_temp, "zerotwo-lib")
+        build_library(out, tmp, log=lambda m: self.announce(m, 2))
+
+    def get_outputs(self, include_bytecode=True):
+        outs = super().get_outputs(include_bytecode)
+        if not getattr(self, "editable_mode", False):
+            outs.append(os.path.join(self.build_lib, "zerotwo", SONAME))
+        return outs
+
+
+class bdist_wheel(_bdist_wheel):
+    """A platform wheel (it holds libzerotwo.so.1) for any Python 3."""
+
+    def finalize_options(self):
+        # Like a distribution with an extension: the package goes to the
+        # wheel's root as platlib (not .data/purelib), Root-Is-Purelib false.
+        self.distribution.has_ext_modules = lambda: True
+        super().finalize_options()
+
+    def get_tag(self):
+        _, _, plat = super().get_tag()
+        return "py3", "none", plat
+
+
+class sdist(_sdist):
+    """sdist with the C sources the wheel is built from."""
+
+    def add_defaults(self):
+        super().add_defaults()
+        root = source_root()
+        here = os.path.abspath(os.getcwd())
+        for pattern in ("lib/*.c", "lib/*.h", "lib/zerotwo.map", "include/zerotwo.h"):
+            for f in sorted(glob.glob(os.path.join(root, pattern))):
+                rel = os.path.relpath(f, here)
+                if rel.startswith(".."):
+                    raise RuntimeError("zerotwo_build: make the sdist at the top of the "
+                                       "source tree (pip install bindings/python works; "
+                                       "an sdist of bindings/python alone would lack lib/)")
+                self.filelist.append(rel)
