@@ -207,7 +207,7 @@ def test_copies_and_pickles_are_exact():
         assert (f.random(7) == e.reset().fast_forward(5).random(7)).all()
 
 
-def test_without_scipy_the_same_methods(tmp_path):
+def test_without_scipy_the_same_methods():
     from helpers import BINDINGS, run_python
     code = ("import sys; sys.modules['scipy'] = None\n"
             "from zerotwo import qmc\n"
@@ -218,6 +218,6 @@ def test_without_scipy_the_same_methods(tmp_path):
             "assert (e.random(8) == b).all() and a.shape == (8, 3)\n"
             "print(float(a[0, 0]))\n")
     env = {"PYTHONPATH": BINDINGS} if zerotwo.__file__.startswith(BINDINGS) else {}
-    rc, out, err = run_python(code, env=env, cwd=str(tmp_path))
+    rc, out, err = run_python(code, env=env)
     assert rc == 0, err
     assert float(out) == ZeroTwo(3, seed=4).random(1)[0, 0]

@@ -4,7 +4,7 @@ that bulk calls fill."""
 import array
 import ctypes
 import operator
-from typing import Any, Optional, Sequence, Tuple
+from typing import Any, Sequence, Tuple
 
 from . import _capi
 from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ZeroTwoError
@@ -57,6 +57,24 @@ def u32(v: Any, name: str, where: str, too_large: int = ERR_INVALID_ARGUMENT) ->
     return v
 
 
+def index64(v: Any, where: str) -> int:
+    """A sample index: beyond int64 is beyond spp (the library then says
+    TOO_LARGE), below it negative (INVALID_ARGUMENT); clamped so that
+    ctypes does not wrap it."""
+    return max(min(integer(v, "index", where), INT64_MAX), -1)
+
+
+def all_integers(*values: Any) -> bool:
+    """Whether every value is one integer (an int, a numpy integer, a 0-d
+    integer array), not an array of them."""
+    try:
+        for v in values:
+            operator.index(v)
+    except TypeError:
+        return False
+    return True
+
+
 def seed64(v: Any, where: str) -> int:
     """A 64-bit seed: 0 .. 2^64-1, or a negative int taken as its two's
     complement (pbrt-v3 passes an int: -1 is 0xFFFFFFFFFFFFFFFF)."""
@@ -97,7 +115,3 @@ def need_numpy(where: str) -> None:
     if np is None:
         raise ImportError("zerotwo.%s needs numpy (pip install numpy)" % where)
 
-
-def optional_int(v: Optional[Any], name: str, where: str, default: int) -> int:
-    """`default` for None, else v as an int."""
-    return default if v is None else integer(v, name, where)

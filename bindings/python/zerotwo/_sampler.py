@@ -353,21 +353,46 @@ class Sampler:
         return buf
 
     def sample_1d(self, x: Any, y: Any, index: Any, dim: Any) -> Any:
-        """Stateless: 1D dimension `dim` of sample `index` of pixel (x, y)
-        in this sampler's configuration (PIXEL mode), without moving its
-        cursor; numpy arrays (or scalars) broadcast together, float32 out
-        of their broadcast shape.  Equal, bit for bit, to what
-        start_pixel / set_sample_number / get_1d give.  Errors:
-        ERR_INVALID_ARGUMENT (index < 0, dim < 0), ERR_TOO_LARGE
-        (index >= spp), ERR_UNSUPPORTED (pbrt3 mode).  Needs numpy and
-        libzerotwo 1.1."""
+        """Stateless: the value of 1D dimension `dim` of sample `index` of
+        pixel (x, y) in this sampler's configuration (PIXEL mode), equal,
+        bit for bit, to what start_pixel(x, y), set_sample_number(index)
+        and dim + 1 calls of get_1d give; the sampler does not move.
+
+        Integers in: a float out (zt_sample_1d; no numpy needed).  Arrays
+        (numpy, broadcast together) in: a float32 array of their broadcast
+        shape out (zt_sample_1d_many, a few thousand queries per C call).
+
+        Errors: InvalidArgumentError (index < 0, dim < 0), TooLargeError
+        (index >= spp), ZeroTwoError ERR_UNSUPPORTED (pbrt3 mode)."""
+        where = "Sampler.sample_1d"
+        if _args.all_integers(x, y, index, dim):
+            args = (_args.coord(x, "x", where), _args.coord(y, "y", where),
+                    _args.index64(index, where), _args.int32(dim, "dim", where))
+            v = ctypes.c_float()
+            _capi.require("zt_sample_1d", where)
+            with self._lock:
+                lib.zt_sample_1d(self._handle or self._closed("sample_1d"), *args,
+                                 ctypes.byref(v))
+            return v.value
         with self._lock:
             return _stateless.query(self._handle or self._closed("sample_1d"), 1,
-                                    x, y, index, dim, "Sampler.sample_1d")
+                                    x, y, index, dim, where)
 
     def sample_2d(self, x: Any, y: Any, index: Any, dim: Any) -> Any:
-        """Stateless: 2D dimension `dim` of sample `index` of pixel (x, y),
-        as sample_1d: float32 of the broadcast shape + (2,)."""
+        """Stateless: the point of 2D dimension `dim` of sample `index` of
+        pixel (x, y), as sample_1d: integers in, an (x, y) tuple out
+        (zt_sample_2d); arrays in, float32 of the broadcast shape + (2,)
+        out (zt_sample_2d_many)."""
+        where = "Sampler.sample_2d"
+        if _args.all_integers(x, y, index, dim):
+            args = (_args.coord(x, "x", where), _args.coord(y, "y", where),
+                    _args.index64(index, where), _args.int32(dim, "dim", where))
+            v = _capi.ZtFloat2()
+            _capi.require("zt_sample_2d", where)
+            with self._lock:
+                lib.zt_sample_2d(self._handle or self._closed("sample_2d"), *args,
+                                 ctypes.byref(v))
+            return (v.x, v.y)
         with self._lock:
             return _stateless.query(self._handle or self._closed("sample_2d"), 2,
-                                    x, y, index, dim, "Sampler.sample_2d")
+                                    x, y, index, dim, where)

@@ -12,7 +12,7 @@ from typing import Any, Dict, Iterator, List, Tuple
 
 from . import _args, _capi
 from ._capi import lib
-from ._errors import ERR_INVALID_ARGUMENT, ZeroTwoError
+from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ZeroTwoError
 
 __all__ = ["sample_1d", "sample_2d", "query"]
 
@@ -21,10 +21,11 @@ __all__ = ["sample_1d", "sample_2d", "query"]
 BLOCK = 1 << 15
 
 
-def _ints(v: Any, name: str, where: str, lo: int, hi: int, dtype: Any) -> Any:
-    """v as an integer numpy array of `dtype`; values outside [lo, hi]
-    raise INVALID_ARGUMENT.  Checked before broadcasting, on the small
-    arrays the caller gave."""
+def _ints(v: Any, name: str, where: str, lo: int, hi: int, dtype: Any,
+          above: int = ERR_INVALID_ARGUMENT) -> Any:
+    """v as an integer numpy array of `dtype`; values below lo raise
+    INVALID_ARGUMENT, above hi `above`.  Checked before broadcasting, on
+    the small arrays the caller gave."""
     np = _args.np
     a = np.asarray(v)
     if a.dtype == dtype:
@@ -36,7 +37,7 @@ def _ints(v: Any, name: str, where: str, lo: int, hi: int, dtype: Any) -> Any:
         mn, mx = a.min(), a.max()
         if mn < lo or mx > hi:
             bad = mn if mn < lo else mx
-            raise ZeroTwoError(ERR_INVALID_ARGUMENT, where,
+            raise ZeroTwoError(ERR_INVALID_ARGUMENT if mn < lo else above, where,
                                "%s %d does not fit in %s" % (name, int(bad), np.dtype(dtype).name))
     return a.astype(dtype)
 
@@ -96,8 +97,8 @@ def query(handle: Any, kind: int, x: Any, y: Any, index: Any, dim: Any, where: s
     ops = [_ints(x, "x", where, -(1 << 31), (1 << 31) - 1, i32),
            _ints(y, "y", where, -(1 << 31), (1 << 31) - 1, i32),
            # index: the library's statuses (negative: INVALID_ARGUMENT,
-           # >= spp: TOO_LARGE); beyond int64 is INVALID_ARGUMENT here.
-           _ints(index, "index", where, -(1 << 63), (1 << 63) - 1, i64),
+           # >= spp: TOO_LARGE), so beyond int64 is TOO_LARGE here.
+           _ints(index, "index", where, -(1 << 63), (1 << 63) - 1, i64, ERR_TOO_LARGE),
            _ints(dim, "dim", where, -(1 << 31), (1 << 31) - 1, i32)]
     shape = tuple(np.broadcast_shapes(*(a.shape for a in ops)))
     out = np.empty(shape + ((2,) if kind == 2 else ()), np.float32)
