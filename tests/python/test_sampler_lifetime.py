@@ -1,7 +1,9 @@
 """Who owns a Sampler's C handle (issue 13, items 2 and 3): copies and
 pickles are refused with a clear TypeError (two owners of one handle
 freed it twice), and close() from another thread during a call ends in
-ZeroTwoError(ERR_BAD_STATE) in that thread, not in a use-after-free.
+ZeroTwoError(ERR_BAD_STATE) in that thread, not in a use-after-free (the
+call in progress holds a reference to the handle, which is destroyed
+when the last reference goes).
 
 The threaded cases run in a fresh interpreter (a heap corruption there
 kills that process, not the test run).  Under ZEROTWO_ASAN_PRELOAD (the
@@ -141,29 +143,6 @@ print("ok")
     assert rc == 0 and out.strip() == "ok", (rc, out, err)
 
 
-def test_two_threads_on_one_sampler_are_serialised():
-    # Documented misuse (one thread at a time per sampler), but the lock
-    # makes it safe: each call runs alone.
-    code = r'''
-import threading, zerotwo
-s = zerotwo.Sampler(spp=1 << 12, seed=1)
-s.start_pixel(0, 0)
-ref = s.pixel_2d(3).tobytes()
-bad = []
-def work():
-    for _ in range(50):
-        if s.pixel_2d(3).tobytes() != ref:
-            bad.append(1)
-ts = [threading.Thread(target=work) for _ in range(4)]
-[t.start() for t in ts]; [t.join() for t in ts]
-s.close()
-assert not bad
-print("ok")
-'''
-    rc, out, err = _run(code)
-    assert rc == 0 and out.strip() == "ok", (rc, out, err)
-
-
 def _run(code):
     env = {}
     if zerotwo.__file__.startswith(BINDINGS):
@@ -173,3 +152,31 @@ def _run(code):
         env["LD_PRELOAD"] = asan
         env["ASAN_OPTIONS"] = "detect_leaks=0:abort_on_error=0:exitcode=99"
     return run_python(code, env=env)
+
+
+def test_close_frees_the_handle_now_or_when_the_call_returns(monkeypatch):
+    from zerotwo import _capi
+    import threading
+    freed = []
+    real = _capi.OwnedSampler._destroy
+    monkeypatch.setattr(_capi.OwnedSampler, "_destroy",
+                        staticmethod(lambda h: (freed.append(1), real(h))))
+    s = Sampler(spp=8)
+    c = s.clone(1)
+    s.close()
+    assert freed == [1]  # no call in progress: at once
+    s.close()
+    assert freed == [1]  # idempotent
+    del c
+    gc.collect()
+    assert freed == [1, 1]
+    # During a call in another thread: when that call returns.
+    s = Sampler(spp=1 << 21)
+    s.start_pixel(0, 0)
+    go = threading.Event()
+    t = threading.Thread(target=lambda: (go.set(), s.pixel_2d(0)))
+    t.start()
+    go.wait()
+    s.close()
+    t.join()
+    assert freed == [1, 1, 1] and s.closed

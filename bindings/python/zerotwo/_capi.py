@@ -13,7 +13,7 @@ from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ERR_UNSUPPORTED, OK, Z
 
 __all__ = ["lib", "library_path", "DECLARATIONS", "OPTIONAL", "has", "require",
            "candidates", "buffer_address", "ZtOptions", "ZtFloat2", "ZtSampler",
-           "ZtSamplerP", "LOG_FN", "SONAME", "ENV"]
+           "ZtSamplerP", "OwnedSampler", "LOG_FN", "SONAME", "ENV"]
 
 # ------------------------------------------------------------------ types
 
@@ -24,6 +24,25 @@ class ZtSampler(ctypes.Structure):
 
 
 ZtSamplerP = ctypes.POINTER(ZtSampler)
+
+
+class OwnedSampler(ZtSamplerP):  # type: ignore[misc, valid-type]
+    """A zt_sampler * that owns its handle: zt_sampler_destroy runs when
+    the last reference to this object goes.  A call on the handle holds a
+    reference (its arguments) until it returns, so a handle dropped by
+    Sampler.close() in another thread during a call is destroyed when
+    that call returns, not under it: Python's reference count is the use
+    count."""
+
+    _type_ = ZtSampler
+    _destroy: Any = None  # zt_sampler_destroy, set once declared
+
+    def __del__(self) -> None:
+        try:
+            if self:  # not NULL (a failed create leaves it NULL)
+                OwnedSampler._destroy(self)
+        except Exception:  # interpreter shutdown: nothing sensible to do
+            pass
 
 
 class ZtFloat2(ctypes.Structure):
@@ -364,3 +383,4 @@ def _declare() -> None:
 
 _declare()
 _errors.status_text = status_string
+OwnedSampler._destroy = lib.zt_sampler_destroy
