@@ -168,9 +168,11 @@ def test_build_trees_searched_from_the_package(tmp_path):
 
 
 def _copy_package(tmp_path):
+    # The package under test (the source tree's, or the installed one),
+    # without a bundled library: the search past it is what is tested.
     dst = tmp_path / "site" / "zerotwo"
-    shutil.copytree(os.path.join(BINDINGS, "zerotwo"), str(dst),
-                    ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(os.path.dirname(zerotwo.__file__), str(dst),
+                    ignore=shutil.ignore_patterns("__pycache__", "libzerotwo.so*"))
     return str(dst.parent)
 
 
@@ -185,6 +187,37 @@ def test_system_search_through_the_loader_path(tmp_path):
              "LD_LIBRARY_PATH": os.path.dirname(LOADED)}, cwd=str(tmp_path))
     assert rc == 0, err
     assert "libzerotwo" in out
+
+
+def test_empty_env_counts_as_unset(tmp_path):
+    # ZEROTWO_LIBRARY="" is not a path: the search goes on as if unset.
+    site = _copy_package(tmp_path)
+    rc, out, err = run_python("import zerotwo; print(zerotwo.library_path)",
+                              env={"ZEROTWO_LIBRARY": "", "PYTHONPATH": site,
+                                   "LD_LIBRARY_PATH": os.path.dirname(LOADED)},
+                              cwd=str(tmp_path))
+    assert rc == 0, err
+    assert "libzerotwo" in out
+
+
+def test_the_packages_own_copy_comes_first_and_the_env_overrides(tmp_path):
+    # As a wheel installs it: the library inside the package.  It is
+    # loaded before the build trees and the system; ZEROTWO_LIBRARY (set,
+    # not empty) still wins.
+    site = _copy_package(tmp_path)
+    own = os.path.join(site, "zerotwo", "libzerotwo.so.1")
+    shutil.copyfile(LOADED, own)
+    other = str(tmp_path / "other" / "libzerotwo.so.1")
+    os.makedirs(os.path.dirname(other))
+    shutil.copyfile(LOADED, other)
+    code = "import zerotwo; print(zerotwo.library_path)"
+    for env, want in (({"ZEROTWO_LIBRARY": None}, own), ({"ZEROTWO_LIBRARY": ""}, own),
+                      ({"ZEROTWO_LIBRARY": other}, other),
+                      ({"ZEROTWO_LIBRARY": os.path.dirname(other)}, other)):
+        env.update({"PYTHONPATH": site, "LD_LIBRARY_PATH": os.path.dirname(LOADED)})
+        rc, out, err = run_python(code, env=env, cwd=str(tmp_path))
+        assert rc == 0, err
+        assert out.strip() == want, env
 
 
 def test_nothing_found_names_everything_tried(tmp_path):
@@ -226,8 +259,41 @@ def test_the_package_under_test():
 
 def test_error_pickles():
     import pickle
-    e = zerotwo.ZeroTwoError(zerotwo.ERR_BAD_STATE, "Sampler.get_1d", "the sampler is closed")
-    f = pickle.loads(pickle.dumps(e))
-    assert type(f) is zerotwo.ZeroTwoError
-    assert (f.status, f.function, f.detail, f.message, str(f)) == \
-        (e.status, e.function, e.detail, e.message, str(e))
+    for st, cls in ((zerotwo.ERR_BAD_STATE, zerotwo.ZeroTwoError),
+                    (zerotwo.ERR_TOO_LARGE, zerotwo.TooLargeError),
+                    (zerotwo.ERR_INVALID_ARGUMENT, zerotwo.InvalidArgumentError)):
+        e = zerotwo.ZeroTwoError(st, "Sampler.get_1d", "the sampler is closed")
+        f = pickle.loads(pickle.dumps(e))
+        assert type(f) is type(e) is cls
+        assert (f.status, f.function, f.detail, f.message, str(f)) == \
+            (e.status, e.function, e.detail, e.message, str(e))
+
+
+def test_invalid_argument_and_too_large_are_value_errors():
+    # ZeroTwoError(status) gives the class of the status; the two argument
+    # statuses are also ValueError (caught as Python code catches a bad
+    # argument), keeping .status.
+    for st in range(-1, 9):
+        e = zerotwo.ZeroTwoError(st)
+        assert isinstance(e, zerotwo.ZeroTwoError) and e.status == st
+        assert isinstance(e, ValueError) == (st in (zerotwo.ERR_INVALID_ARGUMENT,
+                                                    zerotwo.ERR_TOO_LARGE))
+    assert type(zerotwo.ZeroTwoError(zerotwo.ERR_TOO_LARGE)) is zerotwo.TooLargeError
+    assert type(zerotwo.ZeroTwoError(zerotwo.ERR_INVALID_ARGUMENT)) is zerotwo.InvalidArgumentError
+    assert type(zerotwo.TooLargeError(zerotwo.ERR_TOO_LARGE)) is zerotwo.TooLargeError
+    with pytest.raises(ValueError) as e:
+        zerotwo.Sampler(mode="PIXEL")
+    assert e.value.status == zerotwo.ERR_INVALID_ARGUMENT
+    with pytest.raises(ValueError) as e:
+        zerotwo.Sampler(spp=2 ** 40)
+    assert e.value.status == zerotwo.ERR_TOO_LARGE
+    with pytest.raises(zerotwo.TooLargeError):
+        zerotwo.van_der_corput(2 ** 32)
+    # Raised by the library through the declaration table too.
+    with pytest.raises(zerotwo.InvalidArgumentError):
+        _capi.lib.zt_start_pixel(None, 0, 0)
+    # The others are not ValueError.
+    s = zerotwo.Sampler()
+    with pytest.raises(zerotwo.ZeroTwoError) as e:
+        s.get_1d()
+    assert e.value.status == zerotwo.ERR_BAD_STATE and not isinstance(e.value, ValueError)

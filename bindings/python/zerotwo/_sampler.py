@@ -193,7 +193,7 @@ class Sampler:
 
     @property
     def mode(self) -> str:
-        """"pixel" or "pbrt3"."""
+        """The mode: "pixel" (ZT_MODE_PIXEL) or "pbrt3" (ZT_MODE_PBRT3)."""
         return self._mode
 
     @property
