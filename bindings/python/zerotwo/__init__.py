@@ -79,7 +79,7 @@ __all__ = [
 
 def version() -> str:
     """The loaded library's version string, e.g. "1.1.0"."""
-    return _capi.lib.zt_version_string().decode("ascii")
+    return str(_capi.lib.zt_version_string().decode("ascii"))
 
 
 def version_number() -> int:

@@ -14,6 +14,9 @@ try:
 except ImportError:  # everything but the numpy-only calls still works
     np = None  # type: ignore[assignment]
 
+__all__ = ["np", "INT32", "INT64_MAX", "integer", "int32", "coord", "u32", "index64",
+           "all_integers", "seed64", "new_buffer", "target", "need_numpy"]
+
 INT32 = (-(1 << 31), (1 << 31) - 1)
 INT64_MAX = (1 << 63) - 1
 VOIDP_NULL = ctypes.c_void_p(None)
@@ -31,30 +34,30 @@ def integer(v: Any, name: str, where: str) -> int:
 def int32(v: Any, name: str, where: str) -> int:
     """An int32_t count: out of range is TOO_LARGE above, INVALID_ARGUMENT
     below (the statuses the library gives for counts)."""
-    v = integer(v, name, where)
-    if v > INT32[1]:
-        raise ZeroTwoError(ERR_TOO_LARGE, where, "%s %d does not fit in int32_t" % (name, v))
-    if v < INT32[0]:
-        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, v))
-    return v
+    i = integer(v, name, where)
+    if i > INT32[1]:
+        raise ZeroTwoError(ERR_TOO_LARGE, where, "%s %d does not fit in int32_t" % (name, i))
+    if i < INT32[0]:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, i))
+    return i
 
 
 def coord(v: Any, name: str, where: str) -> int:
     """An int32_t coordinate: out of range is INVALID_ARGUMENT."""
-    v = integer(v, name, where)
-    if not INT32[0] <= v <= INT32[1]:
-        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, v))
-    return v
+    i = integer(v, name, where)
+    if not INT32[0] <= i <= INT32[1]:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d does not fit in int32_t" % (name, i))
+    return i
 
 
 def u32(v: Any, name: str, where: str, too_large: int = ERR_INVALID_ARGUMENT) -> int:
     """A uint32_t: negative is INVALID_ARGUMENT, above 2^32-1 `too_large`."""
-    v = integer(v, name, where)
-    if v < 0:
-        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d is negative" % (name, v))
-    if v > 0xFFFFFFFF:
-        raise ZeroTwoError(too_large, where, "%s %d does not fit in uint32_t" % (name, v))
-    return v
+    i = integer(v, name, where)
+    if i < 0:
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "%s %d is negative" % (name, i))
+    if i > 0xFFFFFFFF:
+        raise ZeroTwoError(too_large, where, "%s %d does not fit in uint32_t" % (name, i))
+    return i
 
 
 def index64(v: Any, where: str) -> int:
@@ -78,10 +81,10 @@ def all_integers(*values: Any) -> bool:
 def seed64(v: Any, where: str) -> int:
     """A 64-bit seed: 0 .. 2^64-1, or a negative int taken as its two's
     complement (pbrt-v3 passes an int: -1 is 0xFFFFFFFFFFFFFFFF)."""
-    v = integer(v, "seed", where)
-    if not -(1 << 63) <= v < (1 << 64):
-        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "seed %d does not fit in 64 bits" % v)
-    return v & 0xFFFFFFFFFFFFFFFF
+    i = integer(v, "seed", where)
+    if not -(1 << 63) <= i < (1 << 64):
+        raise ZeroTwoError(ERR_INVALID_ARGUMENT, where, "seed %d does not fit in 64 bits" % i)
+    return i & 0xFFFFFFFFFFFFFFFF
 
 
 def new_buffer(count: int, shape: Tuple[int, ...], fmt: str = "f") -> Any:
@@ -102,7 +105,7 @@ def target(out: Any, count: int, shape: Tuple[int, ...], where: str,
         if not count:
             return buf, VOIDP_NULL
         return buf, ctypes.c_void_p(ctypes.addressof(ctypes.c_char.from_buffer(buf)))
-    shapes: Sequence[tuple] = (shape, (count,))
+    shapes: Sequence[Tuple[int, ...]] = (shape, (count,))
     try:
         addr = _capi.buffer_address(out, count, shapes, fmt)
     except ZeroTwoError as e:

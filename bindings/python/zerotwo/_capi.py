@@ -6,7 +6,7 @@ per sample; the public API lives in the other modules.
 import ctypes
 import ctypes.util
 import os
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
 
 from . import _errors
 from ._errors import ERR_INVALID_ARGUMENT, ERR_TOO_LARGE, ERR_UNSUPPORTED, OK, ZeroTwoError
@@ -20,7 +20,7 @@ __all__ = ["lib", "library_path", "DECLARATIONS", "OPTIONAL", "has", "require",
 
 class ZtSampler(ctypes.Structure):
     """struct zt_sampler: opaque; only POINTER(ZtSampler) crosses."""
-    _fields_: List[Tuple[str, Any]] = []
+    _fields_: List[Tuple[str, Any]] = []  # type: ignore[misc]
 
 
 ZtSamplerP = ctypes.POINTER(ZtSampler)
@@ -77,7 +77,7 @@ _KIND = {"f": "float32", "I": "uint32", "i": "int32", "q": "int64"}
 _SIZE = {"f": 4, "I": 4, "i": 4, "q": 8}
 
 
-def buffer_address(obj: Any, count: Optional[int], shapes: Optional[Sequence[tuple]] = None,
+def buffer_address(obj: Any, count: Optional[int], shapes: Optional[Sequence[Tuple[int, ...]]] = None,
                    fmt: str = "f", writable: bool = True) -> Optional[int]:
     """Address of `obj`, a (writable) C-contiguous buffer of items of kind
     `fmt` ("f" float32, "I" uint32, "i" int32, "q" int64) holding `count`
@@ -100,9 +100,10 @@ def buffer_address(obj: Any, count: Optional[int], shapes: Optional[Sequence[tup
         if count is not None and mv.nbytes != size * count:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out holds %d values, %d needed"
                                % (mv.nbytes // size, count))
-        if shapes is not None and tuple(mv.shape) not in shapes:
+        shape = tuple(mv.shape or ())
+        if shapes is not None and shape not in shapes:
             raise ZeroTwoError(ERR_INVALID_ARGUMENT, None, "out has shape %s, expected %s"
-                               % (tuple(mv.shape), " or ".join(str(s) for s in shapes)))
+                               % (shape, " or ".join(str(s) for s in shapes)))
         if mv.nbytes == 0:
             return None
         if mv.readonly:  # an input: from_buffer needs a writable one
@@ -203,7 +204,7 @@ def candidates() -> List[Tuple[str, str]]:
 def _mapped_path(handle: ctypes.CDLL, name: str) -> str:
     """The file the loader picked for `name` (Linux: /proc/self/maps
     holds the mapping of zt_version's address), else `name` itself."""
-    addr = ctypes.cast(handle.zt_version, ctypes.c_void_p).value
+    addr = ctypes.cast(handle.zt_version, ctypes.c_void_p).value or 0
     try:
         with open("/proc/self/maps") as f:
             for line in f:
@@ -250,21 +251,21 @@ lib, library_path = _load()
 
 def status_string(status: int) -> str:
     """zt_status_string(status), decoded."""
-    return lib.zt_status_string(status).decode("utf-8", "replace")
+    return str(lib.zt_status_string(status).decode("utf-8", "replace"))
 
 
 # ---------------------------------------------------------- error checks
 
-def _check_status(result: int, func: Any, args: tuple) -> int:
+def _check_status(result: int, func: Any, args: Tuple[Any, ...]) -> int:
     if result != OK:
         raise ZeroTwoError(result, func.__name__)
     return result
 
 
-def _check_last_error_if(zero: Callable[[Any], bool]) -> Callable[[Any, Any, tuple], Any]:
+def _check_last_error_if(zero: Callable[[Any], bool]) -> Callable[[Any, Any, Tuple[Any, ...]], Any]:
     """For calls whose failure value is also a normal value (zt_get_1d's
     0.0f, zt_start_next_sample's 0): on that value, ask last_error."""
-    def check(result: Any, func: Any, args: tuple) -> Any:
+    def check(result: Any, func: Any, args: Tuple[Any, ...]) -> Any:
         if zero(result):
             st = lib.zt_sampler_last_error(args[0])
             if st != OK:
@@ -273,19 +274,19 @@ def _check_last_error_if(zero: Callable[[Any], bool]) -> Callable[[Any, Any, tup
     return check
 
 
-def _check_pointer(result: Any, func: Any, args: tuple) -> Any:
+def _check_pointer(result: Any, func: Any, args: Tuple[Any, ...]) -> Any:
     if not result:
         raise ZeroTwoError(lib.zt_sampler_last_error(args[0]), func.__name__)
     return result
 
 
-def _check_spp(result: int, func: Any, args: tuple) -> int:
+def _check_spp(result: int, func: Any, args: Tuple[Any, ...]) -> int:
     if result < 0:
         raise ZeroTwoError(ERR_INVALID_ARGUMENT, func.__name__)
     return result
 
 
-def _check_round(result: int, func: Any, args: tuple) -> int:
+def _check_round(result: int, func: Any, args: Tuple[Any, ...]) -> int:
     if result < 0:
         n = args[1]
         raise ZeroTwoError(ERR_TOO_LARGE if n > 0 else ERR_INVALID_ARGUMENT,
@@ -293,7 +294,7 @@ def _check_round(result: int, func: Any, args: tuple) -> int:
     return result
 
 
-def _check_none(result: Any, func: Any, args: tuple) -> Any:
+def _check_none(result: Any, func: Any, args: Tuple[Any, ...]) -> Any:
     """No failure value (void, last_error, -1 for "no sample", or strings
     never NULL by contract, decoded by the caller)."""
     return result
@@ -364,7 +365,7 @@ def require(name: str, where: str) -> None:
                            % (lib.zt_version_string().decode(), library_path, name))
 
 
-_DECLARED = set()
+_DECLARED: Set[str] = set()
 
 
 def _declare() -> None:

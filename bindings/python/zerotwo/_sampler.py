@@ -142,9 +142,9 @@ class Sampler:
             self._closed("__enter__")
         return self
 
-    def __exit__(self, *exc: Any) -> bool:
+    def __exit__(self, *exc: Any) -> None:
+        """close()."""
         self.close()
-        return False
 
     def __del__(self) -> None:
         try:
@@ -189,7 +189,7 @@ class Sampler:
     def samples_per_pixel(self) -> int:
         """Samples per pixel, after rounding up to a power of two."""
         h = self._handle or self._closed("samples_per_pixel")
-        return lib.zt_samples_per_pixel(h)
+        return int(lib.zt_samples_per_pixel(h))
 
     @property
     def mode(self) -> str:
@@ -226,7 +226,7 @@ class Sampler:
         request.  ERR_INVALID_ARGUMENT for n < 0, ERR_TOO_LARGE for
         n > 2^30."""
         n = _args.int32(n, "n", "Sampler.round_count")
-        return lib.zt_round_count(self._handle or self._closed("round_count"), n)
+        return int(lib.zt_round_count(self._handle or self._closed("round_count"), n))
 
     # ---------------------------------------- arrays (before start_pixel)
 
@@ -258,7 +258,7 @@ class Sampler:
     def start_next_sample(self) -> bool:
         """Move to the next sample of the pixel, dimension counters back
         to 0; True while samples remain (False after the last one)."""
-        return lib.zt_start_next_sample(self._handle or self._closed("start_next_sample")) != 0
+        return bool(lib.zt_start_next_sample(self._handle or self._closed("start_next_sample")))
 
     def set_sample_number(self, i: int) -> bool:
         """Jump to sample i of the current pixel (O(1) in PIXEL mode),
@@ -267,19 +267,19 @@ class Sampler:
         # Beyond int64 is beyond spp (the C answer: 0); below it, negative
         # (INVALID_ARGUMENT): clamp rather than let ctypes wrap it.
         i = max(min(i, _args.INT64_MAX), -1)
-        return lib.zt_set_sample_number(
-            self._handle or self._closed("set_sample_number"), i) != 0
+        return bool(lib.zt_set_sample_number(
+            self._handle or self._closed("set_sample_number"), i))
 
     @property
     def sample_number(self) -> int:
         """The current sample index of the current pixel; -1 before the
         first start_pixel.  (Needs libzerotwo 1.1.)"""
         _capi.require("zt_sample_number", "Sampler.sample_number")
-        return lib.zt_sample_number(self._handle or self._closed("sample_number"))
+        return int(lib.zt_sample_number(self._handle or self._closed("sample_number")))
 
     def get_1d(self) -> float:
         """The next 1D dimension of the current sample, in [0, 1)."""
-        return lib.zt_get_1d(self._handle or self._closed("get_1d"))
+        return float(lib.zt_get_1d(self._handle or self._closed("get_1d")))
 
     def get_2d(self) -> Tuple[float, float]:
         """The next 2D dimension of the current sample: (x, y) in [0, 1)^2."""

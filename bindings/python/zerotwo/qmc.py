@@ -44,7 +44,7 @@ def _library_seed(seed: Any, scramble: bool) -> int:
     return v
 
 
-class ZeroTwo(_Base):  # type: ignore[misc, valid-type]
+class ZeroTwo(_Base):  # type: ignore[misc]
     """d-dimensional padded (0,2)-sequence points from PIXEL mode.
 
     ZeroTwo(d, *, scramble=True, seed=None, bits=None)
