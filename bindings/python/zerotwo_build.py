@@ -16,6 +16,11 @@ but not for a Python version or ABI: py3-none-<platform>.
 
 sdist adds the C sources, so that a wheel can be built from it; build
 and egg_info work in build-python/, not in build/ (meson's directory).
+
+bindings/python copied out of its source tree (no ../../lib) still
+builds, with a warning, as a pure wheel without the library: the package
+then uses an installed libzerotwo (scripts/check_install.sh tests the
+package that way, against `make install`'s library).
 """
 import glob
 import os
@@ -31,8 +36,8 @@ from setuptools.command.sdist import sdist as _sdist
 
 try:
     from setuptools.command.bdist_wheel import bdist_wheel as _bdist_wheel
-except ImportError:  # setuptools < 70.1: the wheel package's
-    from wheel.bdist_wheel import bdist_wheel as _bdist_wheel  # type: ignore
+except ImportError:  # setuptools < 70.1 (never in a build: >= 77 is required;
+    _bdist_wheel = object  # the tests import this file for build_library)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SONAME = "libzerotwo.so.1"
@@ -45,16 +50,30 @@ REQUIRED_CFLAGS = ["-std=c99", "-ffp-contract=off", "-fPIC", "-fvisibility=hidde
 WARNINGS = ["-Wall", "-Wextra", "-Wpedantic"]  # not -Werror: a user's newer compiler
 
 
-def source_root():
+def find_source_root():
     """The source tree: the directory holding lib/ and include/, two levels
-    above this file (bindings/python/ of the repository or of an sdist)."""
+    above this file (bindings/python/ of the repository or of an sdist),
+    or None (bindings/python copied out of its tree)."""
     root = os.path.dirname(os.path.dirname(HERE))
     for need in ("lib/zerotwo.map", "include/zerotwo.h"):
         if not os.path.isfile(os.path.join(root, need)):
-            raise RuntimeError("zerotwo_build: %s not found: the wheel is built from the "
-                               "zerotwo source tree (its lib/ and include/)"
-                               % os.path.join(root, need))
+            return None
     return root
+
+
+def source_root():
+    """find_source_root(), or RuntimeError."""
+    root = find_source_root()
+    if root is None:
+        raise RuntimeError("zerotwo_build: no lib/zerotwo.map and include/zerotwo.h two "
+                           "directories above %s: the library is built from the zerotwo "
+                           "source tree" % HERE)
+    return root
+
+
+NO_SOURCES = ("zerotwo_build: WARNING: bindings/python is not inside the zerotwo source tree "
+              "(no ../../lib): this wheel carries NO libzerotwo; the package will look for an "
+              "installed one ($ZEROTWO_LIBRARY, then the system's loader path)")
 
 
 def _run(cmd, log):
@@ -123,13 +142,16 @@ class build_py(_build_py):
             self.announce("zerotwo_build: editable install: no bundled library (the "
                           "package finds the build tree's or $ZEROTWO_LIBRARY)", 2)
             return
+        if find_source_root() is None:
+            self.warn(NO_SOURCES)
+            return
         out = os.path.join(self.build_lib, "zerotwo", SONAME)
         tmp = os.path.join(self.get_finalized_command("build").build_temp, "zerotwo-lib")
         build_library(out, tmp, log=lambda m: self.announce(m, 2))
 
     def get_outputs(self, include_bytecode=True):
         outs = super().get_outputs(include_bytecode)
-        if not getattr(self, "editable_mode", False):
+        if not getattr(self, "editable_mode", False) and find_source_root():
             outs.append(os.path.join(self.build_lib, "zerotwo", SONAME))
         return outs
 
@@ -140,12 +162,14 @@ class bdist_wheel(_bdist_wheel):
     def finalize_options(self):
         # Like a distribution with an extension: the package goes to the
         # wheel's root as platlib (not .data/purelib), Root-Is-Purelib false.
-        self.distribution.has_ext_modules = lambda: True
+        # (Without the C sources, a pure wheel: see NO_SOURCES.)
+        if find_source_root() is not None:
+            self.distribution.has_ext_modules = lambda: True
         super().finalize_options()
 
     def get_tag(self):
-        _, _, plat = super().get_tag()
-        return "py3", "none", plat
+        tag = super().get_tag()
+        return ("py3", "none", tag[2]) if find_source_root() is not None else tag
 
 
 class sdist(_sdist):

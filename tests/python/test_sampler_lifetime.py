@@ -36,7 +36,6 @@ def test_copies_and_pickles_are_refused(mode, how):
     s.set_sample_number(0)
     assert s.get_2d() == before
     s.close()
-    gc.collect()
 
 
 def test_containers_of_samplers_are_refused_too():
@@ -155,28 +154,38 @@ def _run(code):
 
 
 def test_close_frees_the_handle_now_or_when_the_call_returns(monkeypatch):
-    from zerotwo import _capi
+    import ctypes
     import threading
-    freed = []
+    from zerotwo import _capi
+    freed = []  # addresses of the handles destroyed (any sampler's)
     real = _capi.OwnedSampler._destroy
-    monkeypatch.setattr(_capi.OwnedSampler, "_destroy",
-                        staticmethod(lambda h: (freed.append(1), real(h))))
+    monkeypatch.setattr(_capi.OwnedSampler, "_destroy", staticmethod(
+        lambda h: (freed.append(ctypes.c_void_p.from_buffer(h).value), real(h))))
+
+    def addr(s):  # (not ctypes.cast: its result keeps a reference to the handle)
+        return ctypes.c_void_p.from_buffer(s._handle).value
+
     s = Sampler(spp=8)
     c = s.clone(1)
+    a, b = addr(s), addr(c)
+    del freed[:]
     s.close()
-    assert freed == [1]  # no call in progress: at once
+    assert freed.count(a) == 1  # no call in progress: at once
     s.close()
-    assert freed == [1]  # idempotent
+    assert freed.count(a) == 1  # idempotent
     del c
     gc.collect()
-    assert freed == [1, 1]
-    # During a call in another thread: when that call returns.
+    assert freed.count(b) == 1
+    # During a call in another thread: when that call returns.  (Counts
+    # start again: the allocator may reuse an address.)
+    del freed[:]
     s = Sampler(spp=1 << 21)
     s.start_pixel(0, 0)
+    a = addr(s)
     go = threading.Event()
     t = threading.Thread(target=lambda: (go.set(), s.pixel_2d(0)))
     t.start()
     go.wait()
     s.close()
     t.join()
-    assert freed == [1, 1, 1] and s.closed
+    assert freed.count(a) == 1 and s.closed
