@@ -49,8 +49,8 @@ clean "$tmp/env/bin/python" -m pytest -q -p no:cacheprovider --installed "$root/
     >"$tmp/pytest.log" 2>&1 || { cat "$tmp/pytest.log"; fail "pytest against the wheel failed"; }
 echo "check_wheel: pytest against the wheel: $(tail -n 1 "$tmp/pytest.log")"
 if [ -n "$ref" ]; then
-    a=$(clean "$tmp/env/bin/python" "$root/tests/python/bits_digest.py" --installed | head -n 1)
-    b=$(cd "$root" && ZEROTWO_LIBRARY="$ref" "$py" tests/python/bits_digest.py | head -n 1)
+    a=$(clean "$tmp/env/bin/python" "$root/tests/python/bits_digest.py" --installed 2>/dev/null)
+    b=$(cd "$root" && ZEROTWO_LIBRARY="$ref" "$py" tests/python/bits_digest.py 2>/dev/null)
     [ "$a" = "$b" ] || fail "the wheel's library gives other bits than $ref ($a != $b)"
     echo "check_wheel: same bits as $ref ($a)"
 fi

@@ -6,8 +6,7 @@ sequences), for comparing two builds of the library bit for bit:
     ZEROTWO_LIBRARY=build-make/libzerotwo.so.1 python3 tests/python/bits_digest.py
     /venv/bin/python tests/python/bits_digest.py --installed   # a wheel's copy
 
-The first line is the digest, the second says which library it read.
-Needs numpy."""
+It prints the digest; stderr says which library it read.  Needs numpy."""
 import hashlib
 import os
 import sys
@@ -55,7 +54,7 @@ def main():
         put(zerotwo.sobol02_u32(n, 1, 2))
         put(zerotwo.sobol02_owen(n, 2 ** 64 - 1))
     print(h.hexdigest())
-    print(zerotwo.library_path)
+    sys.stderr.write("bits_digest: %s\n" % zerotwo.library_path)
     return 0
 
 

@@ -150,9 +150,11 @@ class ZeroTwo(_Base):  # type: ignore[misc]
         h = self._sampler._handle
         pairs = self.d // 2
         if pairs:
-            v = query(h, 2, 0, 0, index[:, None], np.arange(pairs, dtype=np.int32)[None, :],
+            # Queried dimension by dimension (the index varies fastest: the
+            # library computes runs of consecutive indices in bulk).
+            v = query(h, 2, 0, 0, index[None, :], np.arange(pairs, dtype=np.int32)[:, None],
                       "ZeroTwo.random")
-            out[:, :2 * pairs] = v.reshape(n, 2 * pairs)
+            out[:, :2 * pairs] = v.transpose(1, 0, 2).reshape(n, 2 * pairs)
         if self.d % 2:
             out[:, -1] = query(h, 1, 0, 0, index, 0, "ZeroTwo.random")
         return out
