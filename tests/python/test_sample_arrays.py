@@ -172,3 +172,21 @@ def test_sample_number():
         assert s.sample_number == 5
         s.sample_2d(0, 0, [1, 2], 0)  # stateless: the cursor stays
         assert s.sample_number == 5
+
+
+def test_blue_noise():
+    # ZT_FLAG_BLUE_NOISE: other values (they depend on spp then), the same
+    # equality with the sequential sampler, PBRT3 refuses it.
+    spp = 16
+    v1, v2 = sequential(5, 6, spp, 2, 3, seed=4, blue_noise=True)
+    i = np.arange(spp)[:, None]
+    b2 = zerotwo.sample_2d(5, 6, i, np.arange(3), seed=4, spp=spp, blue_noise=True)
+    b1 = zerotwo.sample_1d(5, 6, i, np.arange(2), seed=4, spp=spp, blue_noise=True)
+    assert (bits(b2) == bits(v2)).all() and (bits(b1) == bits(v1)).all()
+    plain = zerotwo.sample_2d(5, 6, i, np.arange(3), seed=4, spp=spp)
+    assert not (bits(plain) == bits(b2)).all()
+    with Sampler(spp=spp, blue_noise=True) as s:
+        assert s.blue_noise
+    with pytest.raises(ZeroTwoError) as e:
+        Sampler(mode="pbrt3", blue_noise=True)
+    assert e.value.status == zerotwo.ERR_UNSUPPORTED

@@ -23,7 +23,7 @@ __all__ = ["Sampler", "ZeroTwoWarning", "MODES", "SCRAMBLES"]
 MODES = {"pixel": 0, "pbrt3": 1}
 SCRAMBLES = {None: -1, "default": -1, "owen": 0, "xor": 1, "none": 2}
 _SCRAMBLE_NAMES = {0: "owen", 1: "xor", 2: "none"}
-FLAG_EXACT_SPP, FLAG_NO_SHUFFLE, FLAG_FALLBACK_X_FIRST = 1, 2, 4
+FLAG_EXACT_SPP, FLAG_NO_SHUFFLE, FLAG_FALLBACK_X_FIRST, FLAG_BLUE_NOISE = 1, 2, 4, 8
 
 
 class ZeroTwoWarning(UserWarning):
@@ -59,7 +59,7 @@ class Sampler:
 
     Sampler(spp=16, mode="pixel", scramble=None, seed=0,
             sampled_dimensions=4, exact_spp=False, no_shuffle=False,
-            fallback_x_first=False)
+            fallback_x_first=False, blue_noise=False)
 
     Args:
         spp: samples per pixel; not a power of two: rounded up with a
@@ -78,6 +78,11 @@ class Sampler:
             artifact; for figures and tests only).
         fallback_x_first: pbrt3 mode: the RNG fallback's 2D draw order of
             pbrt-v3 built with clang.
+        blue_noise: PIXEL mode (ZT_FLAG_BLUE_NOISE): neighbouring pixels'
+            sequences arranged so that the image's error is blue noise
+            (little energy at low spatial frequencies); every per-pixel
+            guarantee stays, and the values then depend on spp.  pbrt3
+            mode: ERR_UNSUPPORTED.
 
     Calls follow pbrt-v3's PixelSampler: request arrays, then per pixel
     start_pixel, per sample get_1d / get_2d / get_*_array, then
@@ -94,10 +99,12 @@ class Sampler:
 
     def __init__(self, spp: int = 16, mode: str = "pixel", scramble: Optional[str] = None,
                  seed: int = 0, sampled_dimensions: int = 4, exact_spp: bool = False,
-                 no_shuffle: bool = False, fallback_x_first: bool = False) -> None:
+                 no_shuffle: bool = False, fallback_x_first: bool = False,
+                 blue_noise: bool = False) -> None:
         flags = ((FLAG_EXACT_SPP if exact_spp else 0)
                  | (FLAG_NO_SHUFFLE if no_shuffle else 0)
-                 | (FLAG_FALLBACK_X_FIRST if fallback_x_first else 0))
+                 | (FLAG_FALLBACK_X_FIRST if fallback_x_first else 0)
+                 | (FLAG_BLUE_NOISE if blue_noise else 0))
         o = make_options(spp, mode, scramble, seed, sampled_dimensions, flags, "Sampler")
         messages: List[str] = []
 
@@ -201,6 +208,11 @@ class Sampler:
         """The scramble in use: "owen", "xor" or "none" (the mode's
         default resolved)."""
         return self._scramble
+
+    @property
+    def blue_noise(self) -> bool:
+        """Whether ZT_FLAG_BLUE_NOISE is set (blue_noise=True)."""
+        return bool(self._flags & FLAG_BLUE_NOISE)
 
     @property
     def seed(self) -> int:

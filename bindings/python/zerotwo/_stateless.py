@@ -115,22 +115,24 @@ def query(handle: Any, kind: int, x: Any, y: Any, index: Any, dim: Any, where: s
 # Module-level calls keep a few samplers, one per configuration.  A call
 # holds its Sampler for the call's duration, so that dropping it from the
 # cache (another thread, another configuration) never frees a handle in use.
-_CACHE: Dict[Tuple[int, str, int], Any] = {}
+_CACHE: Dict[Tuple[int, str, int, bool], Any] = {}
 _CACHE_LOCK = threading.Lock()
 _CACHE_SIZE = 16
 
 
-def _sampler_for(seed: int, scramble: str, spp: int, where: str) -> Any:
+def _sampler_for(seed: int, scramble: str, spp: int, blue_noise: bool, where: str) -> Any:
     from ._sampler import Sampler  # (import cycle: _sampler uses query)
     if scramble not in ("owen", "xor", "none"):
         raise ZeroTwoError(ERR_INVALID_ARGUMENT, where,
                            "scramble %r is not 'owen', 'xor' or 'none'" % (scramble,))
-    key = (_args.seed64(seed, where), scramble, _args.integer(spp, "spp", where))
+    key = (_args.seed64(seed, where), scramble, _args.integer(spp, "spp", where),
+           bool(blue_noise))
     with _CACHE_LOCK:
         s = _CACHE.get(key)
     if s is not None:
         return s
-    s = Sampler(spp=key[2], seed=key[0], scramble=scramble, exact_spp=True)
+    s = Sampler(spp=key[2], seed=key[0], scramble=scramble, exact_spp=True,
+                blue_noise=key[3])
     with _CACHE_LOCK:
         if len(_CACHE) >= _CACHE_SIZE:
             _CACHE.pop(next(iter(_CACHE)))
@@ -139,7 +141,7 @@ def _sampler_for(seed: int, scramble: str, spp: int, where: str) -> Any:
 
 
 def sample_1d(x: Any, y: Any, index: Any, dim: Any, *, seed: int = 0,
-              scramble: str = "owen", spp: int = 1 << 31) -> Any:
+              scramble: str = "owen", spp: int = 1 << 31, blue_noise: bool = False) -> Any:
     """PIXEL mode's 1D dimension `dim` of sample `index` of pixel (x, y).
 
     Stateless and vectorised: x, y, index and dim are integers or integer
@@ -158,6 +160,9 @@ def sample_1d(x: Any, y: Any, index: Any, dim: Any, *, seed: int = 0,
         scramble: "owen" (default), "xor" or "none".
         spp: samples per pixel, a power of two <= 2^31 (the default: the
             largest, so any index below 2^31 is valid).
+        blue_noise: ZT_FLAG_BLUE_NOISE: the pixels' sequences arranged so
+            that the image's error is blue noise.  The values then depend
+            on spp: pass the spp the image is rendered with.
 
     Returns:
         float32 array of the broadcast shape (a numpy float32 scalar when
@@ -170,12 +175,12 @@ def sample_1d(x: Any, y: Any, index: Any, dim: Any, *, seed: int = 0,
         TypeError: non-integer inputs.
         ImportError: numpy is missing.
     """
-    s = _sampler_for(seed, scramble, spp, "sample_1d")
+    s = _sampler_for(seed, scramble, spp, blue_noise, "sample_1d")
     return query(s._handle, 1, x, y, index, dim, "sample_1d")
 
 
 def sample_2d(x: Any, y: Any, index: Any, dim: Any, *, seed: int = 0,
-              scramble: str = "owen", spp: int = 1 << 31) -> Any:
+              scramble: str = "owen", spp: int = 1 << 31, blue_noise: bool = False) -> Any:
     """PIXEL mode's 2D dimension `dim` of sample `index` of pixel (x, y).
 
     As sample_1d, for 2D dimensions (zt_sample_2d_many): equal, bit for
@@ -186,5 +191,5 @@ def sample_2d(x: Any, y: Any, index: Any, dim: Any, *, seed: int = 0,
         float32 array of the broadcast shape + (2,): [..., 0] is x and
         [..., 1] is y, in [0, 1).
     """
-    s = _sampler_for(seed, scramble, spp, "sample_2d")
+    s = _sampler_for(seed, scramble, spp, blue_noise, "sample_2d")
     return query(s._handle, 2, x, y, index, dim, "sample_2d")

@@ -150,8 +150,8 @@ class ZeroTwo(_Base):  # type: ignore[misc]
         h = self._sampler._handle
         pairs = self.d // 2
         if pairs:
-            # Queried dimension by dimension (the index varies fastest: the
-            # library computes runs of consecutive indices in bulk).
+            # Queried pair by pair (the index varies fastest), then laid out
+            # point by point.
             v = query(h, 2, 0, 0, index[None, :], np.arange(pairs, dtype=np.int32)[:, None],
                       "ZeroTwo.random")
             out[:, :2 * pairs] = v.transpose(1, 0, 2).reshape(n, 2 * pairs)
