@@ -29,7 +29,10 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-from setuptools.command.build import build as _build
+try:
+    from setuptools.command.build import build as _build
+except ImportError:  # setuptools < 62.4 (never in a build; the tests import
+    from distutils.command.build import build as _build  # this file)
 from setuptools.command.build_py import build_py as _build_py
 from setuptools.command.egg_info import egg_info as _egg_info
 from setuptools.command.sdist import sdist as _sdist

@@ -11,23 +11,41 @@ import pytest
 import zerotwo
 from helpers import BINDINGS, ROOT
 
-tomllib = pytest.importorskip("tomllib") if sys.version_info >= (3, 11) else \
-    pytest.importorskip("tomli")
-
-sys.path.insert(0, BINDINGS)
-import zerotwo_build  # noqa: E402
+try:
+    import tomllib  # Python 3.11
+except ImportError:
+    tomllib = None
 
 
 def load(path):
+    if tomllib is None:
+        pytest.skip("no tomllib (Python < 3.11)")
     with open(path, "rb") as f:
         return tomllib.load(f)
 
 
-TOP = load(os.path.join(ROOT, "pyproject.toml"))
-SUB = load(os.path.join(BINDINGS, "pyproject.toml"))
+def top():
+    return load(os.path.join(ROOT, "pyproject.toml"))
+
+
+def sub():
+    return load(os.path.join(BINDINGS, "pyproject.toml"))
+
+
+def build_module():
+    """bindings/python/zerotwo_build.py (it imports setuptools, which a
+    venv of Python >= 3.12 lacks)."""
+    pytest.importorskip("setuptools")
+    sys.path.insert(0, BINDINGS)
+    try:
+        import zerotwo_build
+    finally:
+        sys.path.remove(BINDINGS)
+    return zerotwo_build
 
 
 def test_the_two_files_agree():
+    TOP, SUB = top(), sub()
     a, b = dict(TOP["project"]), dict(SUB["project"])
     assert a.pop("readme") == "bindings/python/README.md"
     assert b.pop("readme") == "README.md"
@@ -39,6 +57,7 @@ def test_the_two_files_agree():
 
 
 def test_current_metadata_forms():
+    TOP = top()
     p = TOP["project"]
     assert p["license"] == "MIT"  # PEP 639 SPDX expression, not the old table
     assert not any(c.startswith("License ::") for c in p["classifiers"])
@@ -79,6 +98,7 @@ def test_compile_flags_are_the_makefiles():
     # the optimisation level and the user's variables (CFLAGS, EXTRA_*),
     # are zerotwo_build's required ones: a flag added there for the
     # library (the bits may depend on it) must be added to the wheel too.
+    zerotwo_build = build_module()
     text, defs = _make_vars()
     rule = re.search(r"^\$\(B\)/lib/%\.o:.*\n\t(.*)$", text, re.M).group(1)
     defs.update(CFLAGS="", EXTRA_CFLAGS="", OPT="", CC="")
@@ -92,6 +112,7 @@ def test_compile_flags_are_the_makefiles():
 
 
 def test_link_flags_are_the_makefiles():
+    zerotwo_build = build_module()
     text, defs = _make_vars()
     rule = re.search(r"^\$\(SO_REAL\):.*\n\t(.*\\\n.*)$", text, re.M).group(1)
     assert "-Wl,-soname,$(SO_NAME)" in rule
@@ -102,7 +123,8 @@ def test_link_flags_are_the_makefiles():
 
 def test_build_library_makes_the_same_library(tmp_path):
     # zerotwo_build's compile of lib/*.c exports exactly the symbols of
-    # the version script, as versioned, and loads as a 1.x library.
+    # the version script, as versioned.
+    zerotwo_build = build_module()
     out = zerotwo_build.build_library(str(tmp_path / "libzerotwo.so.1"), str(tmp_path / "o"),
                                       log=lambda m: None)
     import subprocess

@@ -16,8 +16,13 @@ from zerotwo import _capi
 
 pytestmark = pytest.mark.skipif(not _capi.has("zt_sample_2d_many"),
                                 reason="the loaded libzerotwo has no zt_sample_*_many (1.0)")
-qmc = pytest.importorskip("scipy.stats.qmc")
+try:
+    from scipy.stats import qmc
+except ImportError:  # only the last test runs (it blocks scipy anyway)
+    qmc = None
 from zerotwo.qmc import ZeroTwo  # noqa: E402
+
+needs_scipy = pytest.mark.skipif(qmc is None, reason="no scipy")
 
 SEEDS = range(16)
 
@@ -34,6 +39,7 @@ def is_net(pts, m):
     return True
 
 
+@needs_scipy
 def test_is_a_scipy_engine():
     e = ZeroTwo(3, seed=1)
     assert isinstance(e, qmc.QMCEngine)
@@ -49,6 +55,7 @@ def test_is_a_scipy_engine():
     assert ints.shape == (32, 2) and ints.max() < 8
 
 
+@needs_scipy
 def test_dimensions_are_the_samplers():
     # Pairs (0,1), (2,3) are 2D dimensions 0, 1 of pixel (0, 0); an odd
     # last one is 1D dimension 0.
@@ -65,6 +72,7 @@ def test_dimensions_are_the_samplers():
     assert (p[:, :4] == v.reshape(64, 4)).all()
 
 
+@needs_scipy
 @pytest.mark.parametrize("d", [2, 4, 8])
 def test_every_prefix_of_every_pair_is_a_net(d):
     p = ZeroTwo(d, seed=5).random(1 << 10)
@@ -75,6 +83,7 @@ def test_every_prefix_of_every_pair_is_a_net(d):
         assert is_net(p[256:512, j:j + 2], 8)
 
 
+@needs_scipy
 def test_odd_last_dimension_is_stratified():
     p = ZeroTwo(3, seed=5).random(1 << 9)
     for m in range(10):
@@ -82,6 +91,7 @@ def test_odd_last_dimension_is_stratified():
         assert len(np.unique(cells)) == 1 << m
 
 
+@needs_scipy
 @pytest.mark.parametrize("m", [6, 8, 10])
 def test_2d_discrepancy_no_worse_than_scrambled_sobol(m):
     # Both are scrambled (0,2)-sequences in 2D (scipy's first two Sobol'
@@ -95,6 +105,7 @@ def test_2d_discrepancy_no_worse_than_scrambled_sobol(m):
     assert zt <= 1.05 * sb
 
 
+@needs_scipy
 @pytest.mark.parametrize("d", [4, 8])
 @pytest.mark.parametrize("m", [6, 10])
 def test_padded_discrepancy_beats_uniform(d, m):
@@ -111,6 +122,7 @@ def test_padded_discrepancy_beats_uniform(d, m):
     assert zt < 0.7 * un
 
 
+@needs_scipy
 def test_reset_and_fast_forward_agree_with_slicing():
     e = ZeroTwo(5, seed=3)
     a = e.random(64)
@@ -123,6 +135,7 @@ def test_reset_and_fast_forward_agree_with_slicing():
         e.fast_forward(-1)
 
 
+@needs_scipy
 def test_random_base2_keeps_the_balance():
     e = ZeroTwo(2, seed=3)
     a = e.random_base2(4)
@@ -134,6 +147,7 @@ def test_random_base2_keeps_the_balance():
     assert e.num_generated == 32
 
 
+@needs_scipy
 def test_non_power_of_two_warns_as_scipy():
     with pytest.warns(UserWarning) as ours:
         ZeroTwo(2, seed=1).random(10)
@@ -148,6 +162,7 @@ def test_non_power_of_two_warns_as_scipy():
         e.random(10)  # only the first draw is checked, as in scipy
 
 
+@needs_scipy
 def test_seeds_as_scipy_takes_them():
     a = ZeroTwo(4, seed=123).random(8)
     assert (ZeroTwo(4, seed=np.int64(123)).random(8) == a).all()
@@ -170,6 +185,7 @@ def test_seeds_as_scipy_takes_them():
         ZeroTwo(2, seed=1, rng=1)
 
 
+@needs_scipy
 def test_unscrambled():
     # scramble=False: no scrambling of the values (the seeded index
     # permutation still picks which points of the sequence, and keeps the
@@ -183,6 +199,7 @@ def test_unscrambled():
         assert is_net(a[:, j:j + 2].astype(np.float32), 6)
 
 
+@needs_scipy
 def test_bits_and_limits():
     e = ZeroTwo(2, seed=1, bits=4)
     e.random(16)
@@ -198,6 +215,7 @@ def test_bits_and_limits():
     assert ZeroTwo(3, seed=1).random(0).shape == (0, 3)
 
 
+@needs_scipy
 def test_copies_and_pickles_are_exact():
     e = ZeroTwo(3, seed=9, bits=20)
     e.random(4)
