@@ -8,8 +8,9 @@ numpy arrays).
 One CSV row per comparison; times in seconds, medians over the
 repetitions; ratio = zerotwo median / baseline median (below 1: zerotwo
 is faster); ratio_min / ratio_max: the range of the per-repetition
-ratios; target: the ratio to stay under, empty for rows shown for
-information.  Each row name says what is compared and the dtypes of the
+ratios, ratio_q1 / ratio_q2 / ratio_q3 their quartiles (bench/report.py
+checks the target against the upper one); target: the ratio to stay under, empty for rows shown
+for information.  Each row name says what is compared and the dtypes of the
 two outputs (zerotwo's float32 against scipy's float64 is part of what is
 timed: scipy has no float32 output).
 
@@ -60,8 +61,8 @@ import warnings
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 COLUMNS = ["benchmark", "zerotwo_median_s", "zerotwo_min_s", "zerotwo_max_s",
            "baseline_median_s", "baseline_min_s", "baseline_max_s", "ratio",
-           "ratio_min", "ratio_max", "target", "zerotwo_dtype", "baseline_dtype", "per",
-           "baseline"]
+           "ratio_min", "ratio_q1", "ratio_q2", "ratio_q3", "ratio_max", "target", "zerotwo_dtype", "baseline_dtype",
+           "per", "baseline"]
 
 
 def measure(zt_fn, base_fn, reps, per=1):
@@ -90,10 +91,12 @@ def row(name, times, target, zt_dtype, base_dtype, per, baseline):
     zt, base = times
     zm, bm = statistics.median(zt), statistics.median(base)
     ratios = [a / b for a, b in zip(zt, base)]
+    q = statistics.quantiles(ratios, n=4) if len(ratios) > 1 else ratios * 3
     return {"benchmark": name,
             "zerotwo_median_s": zm, "zerotwo_min_s": min(zt), "zerotwo_max_s": max(zt),
             "baseline_median_s": bm, "baseline_min_s": min(base), "baseline_max_s": max(base),
             "ratio": zm / bm, "ratio_min": min(ratios), "ratio_max": max(ratios),
+            "ratio_q1": q[0], "ratio_q2": q[1], "ratio_q3": q[2],
             "target": target, "zerotwo_dtype": zt_dtype, "baseline_dtype": base_dtype,
             "per": per, "baseline": baseline}
 
@@ -272,7 +275,8 @@ def main():
             w = csv.DictWriter(f, fieldnames=COLUMNS)
             w.writeheader()
             for r in rows:
-                w.writerow({k: ("%.9g" % v if isinstance(v, float) else v) for k, v in r.items()})
+                w.writerow({k: (("%.4g" if k.startswith("ratio") else "%.9g") % v
+                                if isinstance(v, float) else v) for k, v in r.items()})
         print("wrote %s" % args.csv)
     return 0
 
