@@ -14,8 +14,8 @@ Python headers are needed: the package is ctypes only.
 bdist_wheel tags the wheel for the platform (it holds a native library)
 but not for a Python version or ABI: py3-none-<platform>.
 
-sdist adds the C sources, so that a wheel can be built from it; build
-and egg_info work in build-python/, not in build/ (meson's directory).
+build and egg_info work in build-python/, not in build/ (meson's
+directory).  The sdist's C sources come from MANIFEST.in at the top.
 
 bindings/python copied out of its source tree (no ../../lib) still
 builds, with a warning, as a pure wheel without the library: the package
@@ -35,7 +35,6 @@ except ImportError:  # setuptools < 62.4 (never in a build; the tests import
     from distutils.command.build import build as _build  # this file)
 from setuptools.command.build_py import build_py as _build_py
 from setuptools.command.egg_info import egg_info as _egg_info
-from setuptools.command.sdist import sdist as _sdist
 
 try:
     from setuptools.command.bdist_wheel import bdist_wheel as _bdist_wheel
@@ -173,20 +172,3 @@ class bdist_wheel(_bdist_wheel):
     def get_tag(self):
         tag = super().get_tag()
         return ("py3", "none", tag[2]) if find_source_root() is not None else tag
-
-
-class sdist(_sdist):
-    """sdist with the C sources the wheel is built from."""
-
-    def add_defaults(self):
-        super().add_defaults()
-        root = source_root()
-        here = os.path.abspath(os.getcwd())
-        for pattern in ("lib/*.c", "lib/*.h", "lib/zerotwo.map", "include/zerotwo.h"):
-            for f in sorted(glob.glob(os.path.join(root, pattern))):
-                rel = os.path.relpath(f, here)
-                if rel.startswith(".."):
-                    raise RuntimeError("zerotwo_build: make the sdist at the top of the "
-                                       "source tree (pip install bindings/python works; "
-                                       "an sdist of bindings/python alone would lack lib/)")
-                self.filelist.append(rel)

@@ -68,7 +68,7 @@ def test_current_metadata_forms():
     assert TOP["tool"]["setuptools"]["dynamic"]["version"] == {
         "attr": "zerotwo._version.__version__"}
     assert any(r.startswith("setuptools>=77") for r in TOP["build-system"]["requires"])
-    for cmd in ("build", "egg_info", "build_py", "bdist_wheel", "sdist"):
+    for cmd in ("build", "egg_info", "build_py", "bdist_wheel"):
         assert TOP["tool"]["setuptools"]["cmdclass"][cmd] == "zerotwo_build." + cmd
 
 
