@@ -189,3 +189,33 @@ def test_close_frees_the_handle_now_or_when_the_call_returns(monkeypatch):
     s.close()
     t.join()
     assert freed.count(a) == 1 and s.closed
+
+
+def test_close_during_array_gets():
+    # get_*_array copy the array out of the handle after the C call: the
+    # handle must stay alive until the copy is made.
+    code = r'''
+import threading, zerotwo
+out = []
+def work(s, go):
+    go.set()
+    try:
+        while True:
+            s.get_2d_array(1 << 12); s.get_1d_array(1 << 12)
+            if not s.start_next_sample():
+                s.start_pixel(0, 0)
+    except zerotwo.ZeroTwoError as e:
+        out.append(e.status)
+for k in range(40):
+    s = zerotwo.Sampler(spp=4)
+    s.request_2d_array(1 << 12); s.request_1d_array(1 << 12)
+    s.start_pixel(0, 0)
+    go = threading.Event()
+    t = threading.Thread(target=work, args=(s, go)); t.start(); go.wait()
+    s.close(); t.join()
+assert out == [zerotwo.ERR_BAD_STATE] * 40, out
+print("ok")
+'''
+    rc, out, err = _run(code)
+    assert rc == 0 and out.strip() == "ok", (rc, out, err)
+    assert "AddressSanitizer" not in err, err

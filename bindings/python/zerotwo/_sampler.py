@@ -305,11 +305,15 @@ class Sampler:
         n = _args.int32(n, "n", "Sampler.get_1d_array")
         if out is not None:  # checked first: a bad `out` consumes nothing
             buf, addr = _args.target(out, n, (n,), "Sampler.get_1d_array")
-        ptr = lib.zt_get_1d_array(self._handle or self._closed("get_1d_array"), n)
+        # h, held until the copy is made: the array lives in the handle,
+        # which a close() in another thread must not free before that.
+        h = self._handle or self._closed("get_1d_array")
+        ptr = lib.zt_get_1d_array(h, n)
         if out is None:  # after the call: a bad n allocates nothing
             buf, addr = _args.target(None, n, (n,), "Sampler.get_1d_array")
         if n:  # copied before another call can move the sampler on
             ctypes.memmove(addr, ptr, 4 * n)
+        del h
         return buf
 
     def get_2d_array(self, n: int, out: Optional[Any] = None) -> Any:
@@ -318,11 +322,15 @@ class Sampler:
         n = _args.int32(n, "n", "Sampler.get_2d_array")
         if out is not None:  # checked first: a bad `out` consumes nothing
             buf, addr = _args.target(out, 2 * n, (n, 2), "Sampler.get_2d_array")
-        ptr = lib.zt_get_2d_array(self._handle or self._closed("get_2d_array"), n)
+        # h, held until the copy is made: the array lives in the handle,
+        # which a close() in another thread must not free before that.
+        h = self._handle or self._closed("get_2d_array")
+        ptr = lib.zt_get_2d_array(h, n)
         if out is None:  # after the call: a bad n allocates nothing
             buf, addr = _args.target(None, 2 * n, (n, 2), "Sampler.get_2d_array")
         if n:
             ctypes.memmove(addr, ptr, 8 * n)
+        del h
         return buf
 
     # -------------------------------------------------------------- bulk
