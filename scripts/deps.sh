@@ -30,14 +30,14 @@ venv_pkgs=""    # into $VENV
 venv_required=1 # 0: a failure only warns (the demo's plots)
 case $what in
 test)  apt_pkgs="$apt_pkgs clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev"
-       py_pkgs="pytest numpy" ;;
+       py_pkgs="pytest numpy scipy mypy" ;;
 demo)  apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
        venv_pkgs="numpy matplotlib"
        venv_required=0 ;;
 bench) apt_pkgs="$apt_pkgs libopenexr-dev libpng-dev python3-venv"
        venv_pkgs="numpy scipy matplotlib" ;;
 all)   apt_pkgs="$apt_pkgs cmake clang libclang-rt-14-dev mandoc man-db abigail-tools valgrind libopenexr-dev libpng-dev python3-venv"
-       py_pkgs="pytest numpy"
+       py_pkgs="pytest numpy scipy mypy"
        venv_pkgs="numpy scipy matplotlib" ;;
 *) echo "usage: $0 [test|demo|bench|all]" >&2; exit 2 ;;
 esac
