@@ -292,7 +292,7 @@ static inline ZT_TARGET_AVX2 void store_xy(float *o, __m256 fx, __m256 fy)
  *
  * What depends on the batch only (high, f, sobol1(high << 3)) is computed
  * for eight consecutive batches at once, one batch per lane: a fill of
- * 32 samples pays one vector prelude instead of four scalar ones.
+ * 64 samples pays one vector prelude instead of eight scalar ones.
  */
 typedef struct batch_heads {
     uint32_t j[8], y[8], f[8]; /* high << 3, sobol1 of it, the row */

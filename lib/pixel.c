@@ -37,7 +37,7 @@
 
 /* Arrays of at most this many points keep a block of ZT_BLOCK samples;
  * larger ones compute one sample's points per get. */
-enum { ZT_ARRAY_BLOCK_MAX = 64 };
+enum { ZT_ARRAY_BLOCK_MAX = 16 };
 
 typedef struct pixel_array {
     zt_query_config cfg; /* domain, bits = log2(spp * n) (+ the tile's) */

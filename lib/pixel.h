@@ -25,8 +25,11 @@
  * block index + 1 (< 2^27), a sample's tag ZT_SAMPLE_TAG | index (and its
  * values sit in slot 0).  The cache never changes a value: it only holds
  * what the kernel gave.  Dimensions from ZT_CACHE_DIMS on are computed
- * one value per get. */
-enum { ZT_BLOCK = 32, ZT_GROUP = 8 };
+ * one value per get.  Blocks of 64 samples: against 32, the fills' fixed
+ * costs are spread over twice the values (bench/ speed rows: the get_2d
+ * loop went from 1.91x to 1.61x PCG32, the get_1d loop from 3.1x to
+ * 2.75x); the cache is then 24 KiB. */
+enum { ZT_BLOCK = 64, ZT_GROUP = 8 };
 #define ZT_SAMPLE_TAG 0x80000000u
 
 /* Flat arrays, so that a hit is a few loads off the handle's cache

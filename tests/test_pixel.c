@@ -394,10 +394,10 @@ static void test_memory(void)
      * byte per sample would be a megabyte */
     CHECK(used[1] <= used[0] + 256 && used[2] <= used[0] + 256,
           "heap in use: %zu bytes at spp 16, %zu at 2^20, %zu at 2^31", used[0], used[1], used[2]);
-    /* the block cache (32 dimensions x 32 samples of 1D and 2D values, 12
-     * KiB), the pixel's keys and the dimension words (3 KiB), the array's
-     * block (32 samples x 4 points, 1 KiB) */
-    CHECK(used[0] < 24576, "a sampler with one array stays small: %zu bytes", used[0]);
+    /* the block cache (32 dimensions x 64 samples of 1D and 2D values, 24
+     * KiB), the pixel's keys (1 KiB), the array's block (64 samples x 4
+     * points, 2 KiB) */
+    CHECK(used[0] < 30720, "a sampler with one array stays small: %zu bytes", used[0]);
 #else
     fprintf(stderr, "note: no mallinfo2 on this libc; memory check not applicable\n");
 #endif
