@@ -3,7 +3,7 @@ lib_inc = include_directories('../lib')
 c_tests = [
   'test_status', 'test_options', 'test_stateless', 'test_pcg32',
   'test_pbrt3', 'test_lifecycle', 'test_kernel', 'test_owen', 'test_pixel',
-  'test_hard_cases', 'test_bad_input', 'test_sample', 'test_shuffle',
+  'test_hard_cases', 'test_bad_input', 'test_sample', 'test_shuffle', 'test_fake_handle',
 ]
 foreach t : c_tests
   exe = executable(t, t + '.c',
