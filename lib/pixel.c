@@ -230,6 +230,14 @@ static uint32_t block_count(const zt_sampler *s, uint32_t base)
     return left < ZT_BLOCK ? (uint32_t)left : ZT_BLOCK;
 }
 
+/* The eight tags of a group of dimensions, unrolled (the loop cost five
+ * times the stores in a callgrind count of the random-access loop). */
+static void tag_group(uint32_t *t, uint32_t tag)
+{
+    t[0] = tag, t[1] = tag, t[2] = tag, t[3] = tag;
+    t[4] = tag, t[5] = tag, t[6] = tag, t[7] = tag;
+}
+
 /* A value outside the cache, or a block or group to compute: kept out of
  * line so that a hit is a compare and a load. */
 #if defined(__GNUC__) || defined(__clang__)
@@ -248,10 +256,9 @@ static ZT_NOINLINE float pixel_get_1d(zt_sampler *s, int32_t dim)
         return zt_pattern_1d(&pat, i);
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
-        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
+        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1);
         zt_fill_dims_1d(group_keys(s, 1, dim), i, c->v1[g0], ZT_BLOCK);
-        for (d = 0; d < ZT_GROUP; ++d)
-            s->tag1[g0 + d] = s->tag;
+        tag_group(s->tag1 + g0, s->tag);
         return c->v1[dim][0];
     }
     pat = pattern_of(s, 1, dim);
@@ -272,10 +279,9 @@ static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
         return zt_pattern_2d(&pat, i);
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
-        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1), d;
+        unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1);
         zt_fill_dims_2d(group_keys(s, 2, dim), i, c->x2[g0], c->y2[g0], ZT_BLOCK);
-        for (d = 0; d < ZT_GROUP; ++d)
-            s->tag2[g0 + d] = s->tag;
+        tag_group(s->tag2 + g0, s->tag);
         v.x = c->x2[dim][0];
         v.y = c->y2[dim][0];
         return v;
