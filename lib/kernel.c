@@ -440,11 +440,21 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
             g = _mm256_or_si256(g, _mm256_sll_epi32(m, _mm_cvtsi32_si128((int)c->pixel_bits)));
         }
     }
-    u = hash32x8(_mm256_xor_si256(X, _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]))));
-    v = hash32x8(_mm256_xor_si256(Y, _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]))));
-    kp = hash32x8(_mm256_xor_si256(u, v));
-    r.kx = hash32x8(_mm256_add_epi32(u, v));
-    r.ky = want_y ? hash32x8(_mm256_sub_epi32(u, v)) : r.kx;
+    {
+        V a = _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]));
+        V b = _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]));
+        V su, sv; /* what the scramble keys come from */
+        u = hash32x8(_mm256_xor_si256(X, a));
+        v = hash32x8(_mm256_xor_si256(Y, b));
+        su = u, sv = v;
+        if (c->blue) { /* the dimension's alone: those of tile (0, 0) */
+            su = hash32x8(a);
+            sv = hash32x8(b);
+        }
+        kp = hash32x8(_mm256_xor_si256(u, v));
+        r.kx = hash32x8(_mm256_add_epi32(su, sv));
+        r.ky = want_y ? hash32x8(_mm256_sub_epi32(su, sv)) : r.kx;
+    }
     r.j = c->shuffle ? index_perm_x8(g, kp, low_of(u, v), c->bits) : g;
     return r;
 }
@@ -454,13 +464,19 @@ static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, 
                                           uint32_t dim0, zt_dims *out)
 {
     V vd = _mm256_add_epi32(set1(dim0), kc(KC_LANES));
-    V u = hash32x8(_mm256_xor_si256(set1(X), _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]))));
-    V v = hash32x8(_mm256_xor_si256(set1(Y), _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]))));
-    V kp = hash32x8(_mm256_xor_si256(u, v));
+    V a = _mm256_xor_si256(mul(vd, KC_M_A), set1(c->words[0]));
+    V b = _mm256_xor_si256(mul(vd, KC_M_B), set1(c->words[1]));
+    V u = hash32x8(_mm256_xor_si256(set1(X), a));
+    V v = hash32x8(_mm256_xor_si256(set1(Y), b));
+    V kp = hash32x8(_mm256_xor_si256(u, v)), su = u, sv = v;
+    if (c->blue) { /* the scramble keys: the dimension's alone */
+        su = hash32x8(a);
+        sv = hash32x8(b);
+    }
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
     _mm256_storeu_si256((V *)(void *)out->low, low_of(u, v));
-    _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(u, v)));
-    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(u, v)));
+    _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(su, sv)));
+    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(su, sv)));
 }
 
 static ZT_TARGET_AVX2 size_t query_1d_avx2(const zt_query_config *c, size_t n,
@@ -561,13 +577,19 @@ static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_
             g |= zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
     hi = g >> 3;
-    uv = hash32x4(_mm_setr_epi32((int)(X ^ zt_dim_word_a(c->words, dim)),
-                                 (int)(Y ^ zt_dim_word_b(c->words, dim)), 0, 0));
-    u = _mm_shuffle_epi32(uv, 0x00);
-    v = _mm_shuffle_epi32(uv, 0x55);
-    /* lanes: u ^ v, u + v, u - v, hi ^ (u + 3 v) */
-    mix = _mm_blend_epi16(_mm_xor_si128(u, v), _mm_add_epi32(u, v), 0x0c);
-    mix = _mm_blend_epi16(mix, _mm_sub_epi32(u, v), 0x30);
+    {
+        uint32_t a = zt_dim_word_a(c->words, dim), b = zt_dim_word_b(c->words, dim);
+        V4 su, sv;
+        /* lanes: u, v and (blue noise) the dimension's own u, v */
+        uv = hash32x4(_mm_setr_epi32((int)(X ^ a), (int)(Y ^ b), (int)a, (int)b));
+        u = _mm_shuffle_epi32(uv, 0x00);
+        v = _mm_shuffle_epi32(uv, 0x55);
+        su = c->blue ? _mm_shuffle_epi32(uv, 0xaa) : u;
+        sv = c->blue ? _mm_shuffle_epi32(uv, 0xff) : v;
+        /* lanes: u ^ v, su + sv, su - sv, hi ^ (u + 3 v) */
+        mix = _mm_blend_epi16(_mm_xor_si128(u, v), _mm_add_epi32(su, sv), 0x0c);
+        mix = _mm_blend_epi16(mix, _mm_sub_epi32(su, sv), 0x30);
+    }
     mix = _mm_blend_epi16(mix,
                           _mm_xor_si128(_mm_setr_epi32(0, 0, 0, (int)hi),
                                         _mm_add_epi32(u, _mm_add_epi32(v, _mm_add_epi32(v, v)))),

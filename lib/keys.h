@@ -116,8 +116,14 @@ typedef struct zt_query_config {
     int shuffle, scramble;
 } zt_query_config;
 
-/* The pattern of dimension dim of pixel (x, y): with blue noise the keys
- * are the tile's and the pixel's Morton place in it is the base. */
+/* The pattern of dimension dim of pixel (x, y).  With blue noise the
+ * shuffle's keys are the tile's, the pixel's Morton place in the tile is
+ * the base, and the scramble keys are the dimension's alone (those of
+ * tile (0, 0)), the same over the whole image: with a scramble per tile
+ * the tiles showed as blocks of different error in flat regions (every
+ * pixel of a tile shares its coarse digits), and the low-frequency share
+ * of the demo scene's error was higher (at 2, 8, 16 spp, mean over four
+ * seeds: 0.55, 0.76, 0.87 against 0.50, 0.64, 0.74). */
 static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, int32_t y,
                                           uint32_t dim)
 {
@@ -131,6 +137,11 @@ static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, i
             p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
     p.k = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), X, Y);
+    if (c->blue) { /* one scramble per dimension for the whole image */
+        zt_keys g = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), 0, 0);
+        p.k.x = g.x;
+        p.k.y = g.y;
+    }
     p.bits = c->bits;
     p.shuffle = c->shuffle;
     p.scramble = c->scramble;
