@@ -5,10 +5,29 @@
  * writes OUTDIR/speed.csv, OUTDIR/error.csv, OUTDIR/slopes.csv,
  * OUTDIR/equal_time.csv and OUTDIR/blue_noise.csv (equal_time.c); the
  * report (bench/report.py) turns them into report.md and the plot. */
+#define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "bench.h"
+
+/* A progress line on stderr with the wall time since the start: the
+ * whole run takes minutes. */
+static double wall0;
+
+static double wall(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void progress(const char *what)
+{
+    fprintf(stderr, "zt-bench [%4.0fs] %s\n", wall() - wall0, what);
+    fflush(stderr);
+}
 #include "equal_time.h"
 
 static FILE *open_in(const char *dir, const char *name)
@@ -65,21 +84,27 @@ int main(int argc, char **argv)
                 cfg.scene_w, cfg.scene_h, cfg.scene_reps, 1 << cfg.scene_max_log2);
         fclose(meta);
     }
+    wall0 = wall();
     if (!only || !strcmp(only, "speed")) {
         if (!(speed = open_in(dir, "speed.csv")))
             return 1;
+        progress("speed rows (every call against its baseline, interleaved)");
         fail |= bench_speed(&cfg, speed);
         fclose(speed);
     }
     if (!only || !strcmp(only, "error")) {
         if (!(error = open_in(dir, "error.csv")) || !(slopes = open_in(dir, "slopes.csv")))
             return 1;
+        progress("error against N: (a) Gaussian, (b) disk, (c) the demo scene");
         fail |= bench_error(&cfg, error, slopes);
         fclose(error);
         fclose(slopes);
     }
-    if (!only || !strcmp(only, "workload"))
+    if (!only || !strcmp(only, "workload")) {
+        progress("the demo scene: equal time (interleaved rounds), blue noise (seeds)");
         fail |= bench_workload(&cfg, dir);
+    }
+    progress("done");
     /* The sink keeps every timed result alive; print it so it is used. */
     fprintf(stderr, "zt-bench: checksum %.6g; clock: %s\n", (double)bench_sink,
             bench_clock_name());
