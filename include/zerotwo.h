@@ -172,7 +172,8 @@ ZT_API zt_status zt_request_2d_array(zt_sampler *s, int32_t n);
  * coordinates are valid.  PBRT3 mode generates the pixel's tables here
  * and, as pbrt-v3, does not reset the dimension counters (a sampler left
  * without its last zt_start_next_sample carries them into the next
- * pixel); PIXEL mode only hashes the pixel and resets them. */
+ * pixel); PIXEL mode only resets them and its caches (the pixel's keys
+ * are computed when a dimension is first asked for). */
 ZT_API zt_status zt_start_pixel(zt_sampler *s, int32_t x, int32_t y);
 
 /* Move to the next sample; resets both dimension counters and the array
@@ -271,8 +272,8 @@ ZT_API zt_status zt_sobol02_u32(uint32_t n, uint32_t scramble_x,
 /* Owen-scrambled (0,2)-sequence in natural order (point i is the Sobol'
  * point of index i, each coordinate nested-uniform scrambled with a
  * 32-bit key derived from `seed`), with PIXEL mode's exact conversion
- * (the top 24 bits, truncated): every aligned power-of-two block is a net
- * on the floats themselves. */
+ * (the top 24 bits, truncated): every aligned block of 2^m points is a
+ * net on the floats themselves, for m <= 24. */
 ZT_API zt_status zt_sobol02_owen(uint32_t n, uint64_t seed, zt_float2 *out);
 
 #ifdef __cplusplus

@@ -41,8 +41,8 @@ extern const zt_mode zt_mode_pixel;
 enum { ZT_CACHE_DIMS = 32 };
 
 /* s->tag when no get can be served (before zt_start_pixel, past the last
- * sample): never a cache tag (block tags are < 2^27, sample tags have the
- * top bit set). */
+ * sample): never a cache tag (block tags are <= 2^25, sample tags have
+ * the top bit set). */
 #define ZT_TAG_NONE 0x7fffffffu
 
 struct zt_sampler {
@@ -54,7 +54,7 @@ struct zt_sampler {
                        ZT_TAG_NONE when the gets may not run */
     uint32_t slot;  /* PIXEL: its place in the cache */
     struct zt_cache *cache; /* PIXEL: the cached values; else NULL */
-    /* tag1[d] / tag2[d]: which block or sample cache->v1[d] / the 2D
+    /* tag1[d] / tag2[d]: which block or sample dimension d's 1D / 2D
      * values hold (0: none; PBRT3 mode: always 0) */
     uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
 

@@ -453,7 +453,7 @@ static inline ZT_TARGET_AVX2 query_x8 query_index_x8(const zt_query_config *c,
         }
         kp = hash32x8(_mm256_xor_si256(u, v));
         r.kx = hash32x8(_mm256_add_epi32(su, sv));
-        r.ky = want_y ? hash32x8(_mm256_sub_epi32(su, sv)) : r.kx;
+        r.ky = want_y ? hash32x8(_mm256_add_epi32(su, _mm256_add_epi32(sv, sv))) : r.kx;
     }
     r.j = c->shuffle ? index_perm_x8(g, kp, low_of(u, v), c->bits) : g;
     return r;
@@ -476,7 +476,7 @@ static ZT_TARGET_AVX2 void keys_dims_avx2(const zt_query_config *c, uint32_t X, 
     _mm256_storeu_si256((V *)(void *)out->perm, kp);
     _mm256_storeu_si256((V *)(void *)out->low, low_of(u, v));
     _mm256_storeu_si256((V *)(void *)out->x, hash32x8(_mm256_add_epi32(su, sv)));
-    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_sub_epi32(su, sv)));
+    _mm256_storeu_si256((V *)(void *)out->y, hash32x8(_mm256_add_epi32(su, _mm256_add_epi32(sv, sv))));
 }
 
 static ZT_TARGET_AVX2 size_t query_1d_avx2(const zt_query_config *c, size_t n,
@@ -586,9 +586,9 @@ static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_
         v = _mm_shuffle_epi32(uv, 0x55);
         su = c->blue ? _mm_shuffle_epi32(uv, 0xaa) : u;
         sv = c->blue ? _mm_shuffle_epi32(uv, 0xff) : v;
-        /* lanes: u ^ v, su + sv, su - sv, hi ^ (u + 3 v) */
+        /* lanes: u ^ v, su + sv, su + 2 sv, hi ^ (u + 3 v) */
         mix = _mm_blend_epi16(_mm_xor_si128(u, v), _mm_add_epi32(su, sv), 0x0c);
-        mix = _mm_blend_epi16(mix, _mm_sub_epi32(su, sv), 0x30);
+        mix = _mm_blend_epi16(mix, _mm_add_epi32(su, _mm_add_epi32(sv, sv)), 0x30);
     }
     mix = _mm_blend_epi16(mix,
                           _mm_xor_si128(_mm_setr_epi32(0, 0, 0, (int)hi),
@@ -600,7 +600,8 @@ static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_
     f = (uint32_t)_mm_extract_epi32(keys, 3) & 0x7fu;
     if (!c->shuffle)
         return g;
-    if (c->bits < 3u) { /* spp below 8 under blue noise: the general form */
+    if (c->bits < 3u) { /* not reached by PIXEL mode (bits is 32, or >= 8 with blue
+                          noise); the general form, for the tests */
         uint32_t low = (uint32_t)_mm_cvtsi128_si32(u) + 3u * (uint32_t)_mm_cvtsi128_si32(v);
         return zt_index_perm(g, perm, low, c->bits);
     }

@@ -5,20 +5,24 @@
  * (kernel.c, zt_query_*) derives eight queries' keys at once in AVX2; the
  * sequential paths compute the same keys once per pixel and dimension.
  *
- *   words   w[0..7] = the seed's 64-bit hash, twice, split: two per domain
+ *   words   w[0..7] = four chained 64-bit hashes of the seed, split: two
+ *             per domain
  *   a, b    = dim * M_A ^ w[2 domain], dim * M_B ^ w[2 domain + 1]
  *             (odd multipliers: distinct dimensions, distinct words)
  *   u       = H(X ^ a)        X: the pixel's x (blue noise: its tile's)
  *   v       = H(Y ^ b)        Y: the pixel's y (blue noise: its tile's)
  *   perm    = H(u ^ v)        low = u + 3 v
- *   x       = H(u + v)        y   = H(u - v)
+ *   x       = H(u + v)        y   = H(u + 2 v)
  *
- * u and v are bijections of X and Y for a given dimension, and the shuffle
- * key and the two scramble keys combine them differently, so two pixels
- * share a dimension's pattern only if three 32-bit combinations collide.
- * (low only decides the low three levels' flips, through one more strong
- * hash, H(index >> 3 ^ low): it need not be hashed itself, and one query
- * hashes it in the same vector as the other three keys.) */
+ * For a given dimension u and v are bijections of X and Y, so two pixels
+ * share a dimension's keys only if (u, v) and (u', v') give the same
+ * four combinations.  u ^ v and u + v alone leave two such twins, (v, u)
+ * and (u + 2^31, v + 2^31) (any XOR or odd-odd sum is blind to adding
+ * 2^31 to both): the even coefficient of u + 2 v tells both apart, so
+ * the map from (u, v) to the keys is one to one.  (low only decides the
+ * low three levels' flips, through one more strong hash, H(index >> 3 ^
+ * low): it need not be hashed itself, and one query hashes it in the
+ * same vector as the other three keys.) */
 #ifndef ZT_KEYS_H
 #define ZT_KEYS_H
 
@@ -68,7 +72,7 @@ static inline zt_keys zt_keys_from(uint32_t a, uint32_t b, uint32_t X, uint32_t 
     k.perm = zt_hash32(u ^ v);
     k.low = u + 3u * v;
     k.x = zt_hash32(u + v);
-    k.y = zt_hash32(u - v);
+    k.y = zt_hash32(u + 2u * v);
     return k;
 }
 

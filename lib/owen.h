@@ -9,8 +9,8 @@
 #include "low3.h"
 
 /* A 64-bit finalizer (splitmix64's): a bijection whose every output bit
- * depends on every input bit.  Used to derive per-pixel and per-dimension
- * keys; never in a place where only some bits may depend on others. */
+ * depends on every input bit.  PIXEL mode makes its seed words with it
+ * (keys.h), and zt_sobol02_owen its two keys. */
 static inline uint64_t zt_mix64(uint64_t z)
 {
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;

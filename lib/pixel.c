@@ -176,8 +176,10 @@ static zt_status pixel_request_array(zt_sampler *s, int kind, int32_t n)
     if (n > 0 && s->opt.samples_per_pixel * (int64_t)n > ZT_PIXEL_MAX_ARRAY_TOTAL)
         return ZT_ERR_TOO_LARGE;
     if (idx >= p->cap[kind - 1]) {
-        int32_t cap = p->cap[kind - 1] ? p->cap[kind - 1] * 2 : 4;
-        pixel_array *list = (pixel_array *)realloc(p->arr[kind - 1], (size_t)cap * sizeof *list);
+        int32_t cap = p->cap[kind - 1];
+        pixel_array *list;
+        cap = cap < INT32_MAX / 2 ? (cap ? cap * 2 : 4) : INT32_MAX;
+        list = (pixel_array *)realloc(p->arr[kind - 1], (size_t)cap * sizeof *list);
         if (!list)
             return ZT_ERR_OUT_OF_MEMORY;
         p->arr[kind - 1] = list;
@@ -257,15 +259,15 @@ static ZT_NOINLINE float pixel_get_1d(zt_sampler *s, int32_t dim)
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
         unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1);
-        zt_fill_dims_1d(group_keys(s, 1, dim), i, c->v1[g0], ZT_BLOCK);
+        zt_fill_dims_1d(group_keys(s, 1, dim), i, c->v1 + g0 * ZT_BLOCK, ZT_BLOCK);
         tag_group(s->tag1 + g0, s->tag);
-        return c->v1[dim][0];
+        return c->v1[dim * ZT_BLOCK];
     }
     pat = pattern_of(s, 1, dim);
     i -= s->slot; /* the block's first sample */
-    zt_fill_1d(&pat, i, block_count(s, i), c->v1[dim]);
+    zt_fill_1d(&pat, i, block_count(s, i), c->v1 + dim * ZT_BLOCK);
     s->tag1[dim] = s->tag;
-    return c->v1[dim][s->slot];
+    return c->v1[dim * ZT_BLOCK + (int32_t)s->slot];
 }
 
 static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
@@ -280,18 +282,18 @@ static ZT_NOINLINE zt_float2 pixel_get_2d(zt_sampler *s, int32_t dim)
     }
     if (!s->sequential) { /* random access: this sample, the eight dims of dim's group */
         unsigned g0 = (unsigned)dim & ~(unsigned)(ZT_GROUP - 1);
-        zt_fill_dims_2d(group_keys(s, 2, dim), i, c->x2[g0], c->y2[g0], ZT_BLOCK);
+        zt_fill_dims_2d(group_keys(s, 2, dim), i, c->x2 + g0 * ZT_BLOCK, c->y2 + g0 * ZT_BLOCK, ZT_BLOCK);
         tag_group(s->tag2 + g0, s->tag);
-        v.x = c->x2[dim][0];
-        v.y = c->y2[dim][0];
+        v.x = c->x2[dim * ZT_BLOCK];
+        v.y = c->y2[dim * ZT_BLOCK];
         return v;
     }
     pat = pattern_of(s, 2, dim);
     i -= s->slot; /* the block's first sample */
-    zt_fill_2d_split(&pat, i, block_count(s, i), c->x2[dim], c->y2[dim]);
+    zt_fill_2d_split(&pat, i, block_count(s, i), c->x2 + dim * ZT_BLOCK, c->y2 + dim * ZT_BLOCK);
     s->tag2[dim] = s->tag;
-    v.x = c->x2[dim][s->slot];
-    v.y = c->y2[dim][s->slot];
+    v.x = c->x2[dim * ZT_BLOCK + (int32_t)s->slot];
+    v.y = c->y2[dim * ZT_BLOCK + (int32_t)s->slot];
     return v;
 }
 

@@ -22,7 +22,7 @@
  *    other dimensions hit.
  * Both land in the same arrays, told apart by the tag (the handle's tag1,
  * tag2, beside the counters the get reads anyway): a block tag is the
- * block index + 1 (< 2^27), a sample's tag ZT_SAMPLE_TAG | index (and its
+ * block index + 1 (<= 2^25), a sample's tag ZT_SAMPLE_TAG | index (and its
  * values sit in slot 0).  The cache never changes a value: it only holds
  * what the kernel gave.  Dimensions from ZT_CACHE_DIMS on are computed
  * one value per get.  Blocks of 64 samples: against 32, the fills' fixed
@@ -35,8 +35,11 @@ enum { ZT_BLOCK = 64, ZT_GROUP = 8 };
 /* Flat arrays, so that a hit is a few loads off the handle's cache
  * pointer. */
 typedef struct zt_cache {
-    float v1[ZT_CACHE_DIMS][ZT_BLOCK];
-    float x2[ZT_CACHE_DIMS][ZT_BLOCK], y2[ZT_CACHE_DIMS][ZT_BLOCK];
+    /* value of dimension d, slot k at [d * ZT_BLOCK + k]: flat, so that
+     * eight dimensions' values are written with a stride inside one
+     * array */
+    float v1[ZT_CACHE_DIMS * ZT_BLOCK];
+    float x2[ZT_CACHE_DIMS * ZT_BLOCK], y2[ZT_CACHE_DIMS * ZT_BLOCK];
     /* the current pixel's keys, by groups of eight dimensions */
     zt_dims keys1[ZT_CACHE_DIMS / ZT_GROUP], keys2[ZT_CACHE_DIMS / ZT_GROUP];
     unsigned char keyed1[ZT_CACHE_DIMS / ZT_GROUP], keyed2[ZT_CACHE_DIMS / ZT_GROUP];

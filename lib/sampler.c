@@ -297,7 +297,7 @@ float zt_get_1d(zt_sampler *s)
     if (ZT_LIKELY(d < ZT_CACHE_DIMS && s->tag1[d] == s->tag)) {
         s->dim[0] = (int32_t)d + 1;
         s->last_error = ZT_OK;
-        return s->cache->v1[d][s->slot];
+        return s->cache->v1[d * ZT_BLOCK + s->slot];
     }
     return get_1d_slow(s);
 }
@@ -314,8 +314,8 @@ zt_float2 zt_get_2d(zt_sampler *s)
         zt_float2 v;
         s->dim[1] = (int32_t)d + 1;
         s->last_error = ZT_OK;
-        v.x = s->cache->x2[d][s->slot];
-        v.y = s->cache->y2[d][s->slot];
+        v.x = s->cache->x2[d * ZT_BLOCK + s->slot];
+        v.y = s->cache->y2[d * ZT_BLOCK + s->slot];
         return v;
     }
     return get_2d_slow(s);

@@ -33,11 +33,13 @@ static void test_simd_equals_scalar(void)
         p.k.y = trial % 11 == 0 ? 0u : next32();
         p.shuffle = (int)(next32() & 1u);
         p.scramble = (int)(next32() % 3u);
-        /* widths from 9 bits (n <= 300 fits) to 32; bases anywhere the
-         * range allows, aligned or not */
-        range_bits = 9 + next32() % 24;
+        /* widths from 3 bits to 32 (n shrinks to fit the narrow ones);
+         * bases anywhere the range allows, aligned or not */
+        range_bits = 3 + next32() % 30;
+        if (range_bits < 9 && n > (1u << range_bits))
+            n = 1u << range_bits;
         p.bits = range_bits;
-        base = range_bits == 32 ? next32() % (0xffffffffu - n) : next32() % ((1u << range_bits) - n);
+        base = range_bits == 32 ? next32() % (0xffffffffu - n) : next32() % ((1u << range_bits) - n + 1u);
         if (trial % 3 == 0)
             base &= ~7u;
         if (trial % 5 == 0)
@@ -126,7 +128,7 @@ static void test_dims_and_keys(void)
         zt_dims a, b;
         float x1[8], x2[8], y1[8], y2[8], v1[8], v2[8];
         int32_t px = (int32_t)next32(), py = (int32_t)next32();
-        uint32_t q, spp_bits = next32() % 20u;
+        uint32_t q, spp_bits = trial % 3 ? next32() % 20u : next32() % 32u; /* tiles below 16 */
         c.words[0] = next32();
         c.words[1] = next32();
         c.blue = (int)(trial & 1);

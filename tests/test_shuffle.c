@@ -23,7 +23,7 @@
  * same seed.
  *
  * Tolerance: the library must have at most 1.5x the model's count (the
- * issue's target) at both spp.  The counts are ~70-100 here, so Poisson
+ * issue's target) at both spp.  The counts are ~100-130 here, so Poisson
  * noise is about +-10-12%: a shuffle as good as the model passes with a wide
  * margin, and the 1.0 shuffle (Laine-Karras order: 2.6x to 5x the model)
  * fails.  The test also prints the worst pair of each side. */
@@ -193,7 +193,7 @@ int main(void)
 {
     sobol_init();
     run(8, 512, 120, 0, 1.5);
-    run(10, 256, 560, 0, 1.5);
+    run(10, 512, 560, 0, 1.5);
     run(8, 32, 120, ZT_FLAG_NO_SHUFFLE, 0.0);
     return check_report("test_shuffle");
 }
