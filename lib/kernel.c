@@ -91,6 +91,7 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
 }
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define ZT_HAVE_AVX2 1
 #include <immintrin.h>
 
 #define ZT_TARGET_AVX2 __attribute__((target("avx2")))
@@ -501,6 +502,16 @@ static ZT_TARGET_AVX2 size_t query_2d_avx2(const zt_query_config *c, size_t n,
     size_t e = 0;
     if (c->bits < 3 && c->shuffle)
         return 0;
+    /* Two batches per step: their long multiply chains (vpmulld has a
+     * latency of 10 cycles) overlap in the same window of instructions. */
+    for (; n - e >= 16; e += 16) {
+        query_x8 r = query_index_x8(c, x + e, y + e, q + e, dim + e, 1);
+        query_x8 t = query_index_x8(c, x + e + 8, y + e + 8, q + e + 8, dim + e + 8, 1);
+        store_xy(&out[e].x, exact_x8(scramble_x8(c->scramble, r.j, r.kx)),
+                 exact_x8(scramble_x8(c->scramble, sobol1_rev_x8(r.j), r.ky)));
+        store_xy(&out[e + 8].x, exact_x8(scramble_x8(c->scramble, t.j, t.kx)),
+                 exact_x8(scramble_x8(c->scramble, sobol1_rev_x8(t.j), t.ky)));
+    }
     for (; n - e >= 8; e += 8) {
         query_x8 r = query_index_x8(c, x + e, y + e, q + e, dim + e, 1);
         store_xy(&out[e].x, exact_x8(scramble_x8(c->scramble, r.j, r.kx)),
@@ -640,6 +651,27 @@ static ZT_TARGET_AVX2 zt_float2 one_2d_avx2(const zt_query_config *c, int32_t x,
     f = _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(r, 8)), _mm_set1_ps(0x1p-24f));
     _mm_storel_pi((__m64 *)(void *)&out, f);
     return out;
+}
+
+/* ---------------------------------------------------- batch checks */
+
+static ZT_TARGET_AVX2 int in_range_avx2(size_t n, const int64_t *index, const int32_t *dim,
+                                        uint64_t high, size_t *done)
+{
+    V bad = _mm256_setzero_si256(), dims = _mm256_setzero_si256();
+    V h = _mm256_set1_epi64x((long long)high);
+    size_t e = 0;
+    for (; n - e >= 8; e += 8) {
+        bad = _mm256_or_si256(bad, _mm256_and_si256(
+            _mm256_loadu_si256((const V *)(const void *)(index + e)), h));
+        bad = _mm256_or_si256(bad, _mm256_and_si256(
+            _mm256_loadu_si256((const V *)(const void *)(index + e + 4)), h));
+        dims = _mm256_or_si256(dims, _mm256_loadu_si256((const V *)(const void *)(dim + e)));
+    }
+    *done = e;
+    /* no index bit at or above spp, no dim sign bit */
+    return _mm256_testz_si256(bad, bad) &&
+           _mm256_testz_si256(dims, _mm256_set1_epi32((int)0x80000000u));
 }
 
 /* --------------------------------------------------------- dispatch */
@@ -908,6 +940,22 @@ zt_float2 zt_query_one_2d(const zt_query_config *c, int32_t x, int32_t y, uint32
         return v;
     p = zt_query_pattern(c, x, y, dim);
     return zt_pattern_2d(&p, q);
+}
+
+int zt_queries_in_range(size_t n, const int64_t *index, const int32_t *dim, uint64_t spp)
+{
+    uint64_t high = ~(spp - 1u), bad = 0;
+    int32_t dims = 0;
+    size_t e = 0;
+#ifdef ZT_HAVE_AVX2
+    if (n >= 8 && have_avx2() && !in_range_avx2(n, index, dim, high, &e))
+        return 0;
+#endif
+    for (; e < n; ++e) {
+        bad |= (uint64_t)index[e] & high;
+        dims |= dim[e];
+    }
+    return bad == 0 && dims >= 0;
 }
 
 void zt_query_1d(const zt_query_config *c, size_t n, const int32_t *x, const int32_t *y,

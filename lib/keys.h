@@ -170,6 +170,14 @@ int zt_query_one_1d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_
 int zt_query_one_2d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
                          uint32_t dim, zt_float2 *out);
 
+/* 1 when 0 <= index[e] < spp (a power of two) and dim[e] >= 0 for every
+ * e < n (kernel.c; AVX2 where the CPU has it), else 0: the common case
+ * of the batch's checks, without a branch per query.  spp is a power of
+ * two, so index < spp exactly when no bit of index (as uint64_t: a
+ * negative one has the top bit) is at or above log2 spp; dim >= 0 when
+ * the OR of all of them is. */
+int zt_queries_in_range(size_t n, const int64_t *index, const int32_t *dim, uint64_t spp);
+
 /* The stateless batch (kernel.c): out[e] = point q[e] of the pattern of
  * dimension dim[e] of pixel (x[e], y[e]), e < n; the arguments are the
  * public call's, already checked (0 <= q[e] < 2^32, dim[e] >= 0). */

@@ -63,13 +63,7 @@ static zt_status check_many(const zt_sampler *s, size_t n, const int32_t *x,
          * two, so 0 <= index < spp exactly when no bit of index (as
          * uint64_t: a negative one has the top bit) is at or above it;
          * dim >= 0 when the OR of all of them is. */
-        uint64_t high = ~((uint64_t)s->opt.samples_per_pixel - 1u), bad = 0;
-        int32_t dims = 0;
-        for (i = 0; i < n; ++i) {
-            bad |= (uint64_t)index[i] & high;
-            dims |= dim[i];
-        }
-        if (bad == 0 && dims >= 0)
+        if (zt_queries_in_range(n, index, dim, (uint64_t)s->opt.samples_per_pixel))
             return ZT_OK;
     }
     for (i = 0; i < n; ++i) { /* find the first failing query's status */

@@ -278,6 +278,39 @@ static void test_bad_input(void)
           "a failed batch writes nothing (not even its valid first query)");
     CHECK_STATUS(zt_sample_2d_many(s, 2, xs, xs, is, ds, oq), ZT_OK);
 
+    /* a failing query anywhere in a batch long enough for the vector
+     * checks, at every place: index == spp, index < 0, dim < 0 */
+    {
+        enum { B = 21 };
+        int32_t bx[B], bd[B];
+        int64_t bi[B];
+        zt_float2 bo[B];
+        int k, j, bad_write = 0;
+        for (k = 0; k < B; ++k) {
+            for (j = 0; j < 3; ++j) {
+                int e;
+                for (e = 0; e < B; ++e) {
+                    bx[e] = e, bd[e] = e % 5, bi[e] = 15 - e % 16;
+                    bo[e].x = bo[e].y = 7.0f;
+                }
+                if (j == 0)
+                    bi[k] = 16;
+                else if (j == 1)
+                    bi[k] = -1 - (int64_t)k * ((int64_t)1 << 40);
+                else
+                    bd[k] = INT32_MIN + k;
+                CHECK_STATUS(zt_sample_2d_many(s, B, bx, bx, bi, bd, bo),
+                             j == 0 ? ZT_ERR_TOO_LARGE : ZT_ERR_INVALID_ARGUMENT);
+                for (e = 0; e < B; ++e)
+                    bad_write |= bo[e].x != 7.0f || bo[e].y != 7.0f;
+            }
+        }
+        CHECK(!bad_write, "no failing batch wrote anything");
+        for (k = 0; k < B; ++k)
+            bx[k] = k, bd[k] = k, bi[k] = 15;
+        CHECK_STATUS(zt_sample_2d_many(s, B, bx, bx, bi, bd, bo), ZT_OK);
+    }
+
     /* const calls leave last_error alone */
     CHECK_STATUS(zt_sampler_last_error(s), ZT_ERR_BAD_STATE);
     zt_sampler_destroy(s);
