@@ -214,6 +214,8 @@ static void reset_sample(zt_sampler *s)
 
 int zt_start_next_sample(zt_sampler *s)
 {
+    int64_t i;
+    int ready;
     if (!zt_valid(s))
         return 0;
     if (!s->started) {
@@ -223,11 +225,17 @@ int zt_start_next_sample(zt_sampler *s)
     reset_sample(s);
     s->sequential = 1;
     /* As pbrt-v3's ++currentPixelSampleIndex, past the end too (so that
-     * zt_sample_number equals its CurrentSampleNumber); saturating. */
-    if (s->index < INT64_MAX)
-        set_index(s, s->index + 1);
+     * zt_sample_number equals its CurrentSampleNumber); saturating.  This
+     * is set_index for a sequential sample, without its branches: it runs
+     * once per sample of every pixel loop. */
+    i = s->index + (s->index < INT64_MAX);
+    ready = i < s->opt.samples_per_pixel;
+    s->index = i;
+    s->ready = ready;
+    s->tag = ready ? zt_pixel_tag(i, 1) : ZT_TAG_NONE;
+    s->slot = (uint32_t)i % ZT_BLOCK; /* unused when not ready */
     s->last_error = ZT_OK;
-    return s->ready;
+    return ready;
 }
 
 int zt_set_sample_number(zt_sampler *s, int64_t index)
