@@ -5,19 +5,24 @@
  * (kernel.c, zt_query_*) derives eight queries' keys at once in AVX2; the
  * sequential paths compute the same keys once per pixel and dimension.
  *
- *   words   w[0..7] = the seed's 64-bit hash, twice, split: two per domain
- *   a, b    = H(dim ^ w[2 domain]), H(dim ^ w[2 domain + 1])
- *             (a table for the first ZT_DIM_WORDS dimensions)
+ *   words   w[0..7] = four chained 64-bit hashes of the seed, split: two
+ *             per domain
+ *   a, b    = dim * M_A ^ w[2 domain], dim * M_B ^ w[2 domain + 1]
+ *             (odd multipliers: distinct dimensions, distinct words)
  *   u       = H(X ^ a)        X: the pixel's x (blue noise: its tile's)
  *   v       = H(Y ^ b)        Y: the pixel's y (blue noise: its tile's)
- *   perm    = H(u ^ v)        low = perm ^ C_LOW
- *   x       = H(u + v)        y   = H(u - v)
+ *   perm    = H(u ^ v)        low = u + 3 v
+ *   x       = H(u + v)        y   = H(u + 2 v)
  *
- * u and v are bijections of X and Y for a given dimension, and the shuffle
- * key and the two scramble keys combine them differently, so two pixels
- * share a dimension's pattern only if three 32-bit combinations collide.
- * (low only decides the low three levels' flips, through one more strong
- * hash of (index, low): it need not be independent of perm.) */
+ * For a given dimension u and v are bijections of X and Y, so two pixels
+ * share a dimension's keys only if (u, v) and (u', v') give the same
+ * four combinations.  u ^ v and u + v alone leave two such twins, (v, u)
+ * and (u + 2^31, v + 2^31) (any XOR or odd-odd sum is blind to adding
+ * 2^31 to both): the even coefficient of u + 2 v tells both apart, so
+ * the map from (u, v) to the keys is one to one.  (low only decides the
+ * low three levels' flips, through one more strong hash, H(index >> 3 ^
+ * low): it need not be hashed itself, and one query hashes it in the
+ * same vector as the other three keys.) */
 #ifndef ZT_KEYS_H
 #define ZT_KEYS_H
 
@@ -30,7 +35,20 @@
 /* Hash domains: what a key is for. */
 enum { ZT_DOMAIN_1D = 0, ZT_DOMAIN_2D = 1, ZT_DOMAIN_1D_ARRAY = 2, ZT_DOMAIN_2D_ARRAY = 3 };
 
-#define ZT_KEY_C_LOW 0x9e3779b9u
+#define ZT_KEY_M_A 0x2c1b3c6du
+#define ZT_KEY_M_B 0x297a2d39u
+
+/* A dimension's two words in a domain whose seed words are w[0], w[1].
+ * (The hash that follows them is strong; they need only differ.) */
+static inline uint32_t zt_dim_word_a(const uint32_t *w, uint32_t dim)
+{
+    return dim * ZT_KEY_M_A ^ w[0];
+}
+
+static inline uint32_t zt_dim_word_b(const uint32_t *w, uint32_t dim)
+{
+    return dim * ZT_KEY_M_B ^ w[1];
+}
 
 /* The eight seed words. */
 static inline void zt_seed_words(uint64_t seed, uint32_t w[8])
@@ -52,9 +70,9 @@ static inline zt_keys zt_keys_from(uint32_t a, uint32_t b, uint32_t X, uint32_t 
     uint32_t u = zt_hash32(X ^ a), v = zt_hash32(Y ^ b);
     zt_keys k;
     k.perm = zt_hash32(u ^ v);
-    k.low = k.perm ^ ZT_KEY_C_LOW;
+    k.low = u + 3u * v;
     k.x = zt_hash32(u + v);
-    k.y = zt_hash32(u - v);
+    k.y = zt_hash32(u + 2u * v);
     return k;
 }
 
@@ -82,7 +100,7 @@ static inline uint32_t zt_tile_morton(int32_t x, int32_t y, unsigned t)
 /* The tile side (log2) for a pattern whose pixel part has pixel_bits bits
  * (log2 of spp, or of spp * n for an array): as large as 32-bit indices
  * allow, at most 2^ZT_BLUE_MAX_SHIFT pixels. */
-#define ZT_BLUE_MAX_SHIFT 6u
+#define ZT_BLUE_MAX_SHIFT 4u
 static inline unsigned zt_blue_shift(unsigned pixel_bits)
 {
     unsigned room = (32u - pixel_bits) / 2u;
@@ -94,8 +112,6 @@ static inline unsigned zt_blue_shift(unsigned pixel_bits)
 /* How a sampler maps (pixel, dimension) of one domain to patterns. */
 typedef struct zt_query_config {
     uint32_t words[2];     /* the domain's two seed words */
-    const uint32_t *table; /* a, b of the first ZT_DIM_WORDS dimensions
-                              (2 d, 2 d + 1); NULL: none */
     int blue;              /* ZT_FLAG_BLUE_NOISE */
     unsigned blue_shift;   /* blue noise: log2 of the tile side */
     unsigned pixel_bits;   /* blue noise: log2 of the points per pixel */
@@ -104,20 +120,14 @@ typedef struct zt_query_config {
     int shuffle, scramble;
 } zt_query_config;
 
-enum { ZT_DIM_WORDS = 64 };
-
-/* table[2 d], table[2 d + 1] = a, b of dimension d < ZT_DIM_WORDS. */
-static inline void zt_dim_words(const uint32_t *words, uint32_t *table)
-{
-    uint32_t d;
-    for (d = 0; d < ZT_DIM_WORDS; ++d) {
-        table[2 * d] = zt_hash32(d ^ words[0]);
-        table[2 * d + 1] = zt_hash32(d ^ words[1]);
-    }
-}
-
-/* The pattern of dimension dim of pixel (x, y): with blue noise the keys
- * are the tile's and the pixel's Morton place in it is the base. */
+/* The pattern of dimension dim of pixel (x, y).  With blue noise the
+ * shuffle's keys are the tile's, the pixel's Morton place in the tile is
+ * the base, and the scramble keys are the dimension's alone (those of
+ * tile (0, 0)), the same over the whole image: with a scramble per tile
+ * the tiles showed as blocks of different error in flat regions (every
+ * pixel of a tile shares its coarse digits), and the low-frequency share
+ * of the demo scene's error was higher (at 2, 8, 16 spp, mean over four
+ * seeds: 0.55, 0.76, 0.87 against 0.50, 0.64, 0.74). */
 static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, int32_t y,
                                           uint32_t dim)
 {
@@ -130,10 +140,12 @@ static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, i
         if (c->blue_shift)
             p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
     }
-    if (c->table && dim < ZT_DIM_WORDS)
-        p.k = zt_keys_from(c->table[2 * dim], c->table[2 * dim + 1], X, Y);
-    else
-        p.k = zt_keys_from(zt_hash32(dim ^ c->words[0]), zt_hash32(dim ^ c->words[1]), X, Y);
+    p.k = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), X, Y);
+    if (c->blue) { /* one scramble per dimension for the whole image */
+        zt_keys g = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), 0, 0);
+        p.k.x = g.x;
+        p.k.y = g.y;
+    }
     p.bits = c->bits;
     p.shuffle = c->shuffle;
     p.scramble = c->scramble;
@@ -147,6 +159,24 @@ void zt_keys_dims_scalar(const zt_query_config *c, int32_t x, int32_t y, uint32_
                          zt_dims *out);
 int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
                       zt_dims *out);
+
+/* One query (kernel.c): point q of dimension dim of pixel (x, y). */
+float zt_query_one_1d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q, uint32_t dim);
+zt_float2 zt_query_one_2d(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                          uint32_t dim);
+/* Its AVX2 form, for the tests (0 without AVX2). */
+int zt_query_one_1d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, float *out);
+int zt_query_one_2d_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t q,
+                         uint32_t dim, zt_float2 *out);
+
+/* 1 when 0 <= index[e] < spp (a power of two) and dim[e] >= 0 for every
+ * e < n (kernel.c; AVX2 where the CPU has it), else 0: the common case
+ * of the batch's checks, without a branch per query.  spp is a power of
+ * two, so index < spp exactly when no bit of index (as uint64_t: a
+ * negative one has the top bit) is at or above log2 spp; dim >= 0 when
+ * the OR of all of them is. */
+int zt_queries_in_range(size_t n, const int64_t *index, const int32_t *dim, uint64_t spp);
 
 /* The stateless batch (kernel.c): out[e] = point q[e] of the pattern of
  * dimension dim[e] of pixel (x[e], y[e]), e < n; the arguments are the

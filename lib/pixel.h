@@ -20,20 +20,26 @@
  *    pass) a get that misses computes the eight dimensions of its group
  *    for this one sample (AVX2 lanes over dimensions), and the group's
  *    other dimensions hit.
- * Both land in the same arrays, told apart by the tag: a block tag is the
- * block index + 1 (< 2^27), a sample's tag ZT_SAMPLE_TAG | index (and its
+ * Both land in the same arrays, told apart by the tag (the handle's tag1,
+ * tag2, beside the counters the get reads anyway): a block tag is the
+ * block index + 1 (<= 2^25), a sample's tag ZT_SAMPLE_TAG | index (and its
  * values sit in slot 0).  The cache never changes a value: it only holds
  * what the kernel gave.  Dimensions from ZT_CACHE_DIMS on are computed
- * one value per get. */
-enum { ZT_CACHE_DIMS = 32, ZT_BLOCK = 32, ZT_GROUP = 8 };
+ * one value per get.  Blocks of 64 samples: against 32, the fills' fixed
+ * costs are spread over twice the values (bench/ speed rows: the get_2d
+ * loop went from 1.91x to 1.61x PCG32, the get_1d loop from 3.1x to
+ * 2.75x); the cache is then 24 KiB. */
+enum { ZT_BLOCK = 64, ZT_GROUP = 8 };
 #define ZT_SAMPLE_TAG 0x80000000u
 
 /* Flat arrays, so that a hit is a few loads off the handle's cache
- * pointer.  tag[d] says which block or sample v[d] holds (0: none). */
+ * pointer. */
 typedef struct zt_cache {
-    uint32_t tag1[ZT_CACHE_DIMS], tag2[ZT_CACHE_DIMS];
-    float v1[ZT_CACHE_DIMS][ZT_BLOCK];
-    float x2[ZT_CACHE_DIMS][ZT_BLOCK], y2[ZT_CACHE_DIMS][ZT_BLOCK];
+    /* value of dimension d, slot k at [d * ZT_BLOCK + k]: flat, so that
+     * eight dimensions' values are written with a stride inside one
+     * array */
+    float v1[ZT_CACHE_DIMS * ZT_BLOCK];
+    float x2[ZT_CACHE_DIMS * ZT_BLOCK], y2[ZT_CACHE_DIMS * ZT_BLOCK];
     /* the current pixel's keys, by groups of eight dimensions */
     zt_dims keys1[ZT_CACHE_DIMS / ZT_GROUP], keys2[ZT_CACHE_DIMS / ZT_GROUP];
     unsigned char keyed1[ZT_CACHE_DIMS / ZT_GROUP], keyed2[ZT_CACHE_DIMS / ZT_GROUP];

@@ -3,7 +3,7 @@ lib_inc = include_directories('../lib')
 c_tests = [
   'test_status', 'test_options', 'test_stateless', 'test_pcg32',
   'test_pbrt3', 'test_lifecycle', 'test_kernel', 'test_owen', 'test_pixel',
-  'test_hard_cases', 'test_bad_input', 'test_sample', 'test_shuffle',
+  'test_hard_cases', 'test_bad_input', 'test_sample', 'test_shuffle', 'test_fake_handle',
   'test_large_n', 'test_status_order',
 ]
 foreach t : c_tests
@@ -15,6 +15,11 @@ endforeach
 
 test('test_threads', executable('test_threads', 'test_threads.c',
   dependencies : [zerotwo_static_dep, dependency('threads')]), timeout : 300)
+
+pixel_golden = executable('pixel_golden', 'pixel_golden.c',
+  dependencies : zerotwo_static_dep)
+test('pixel-golden', find_program('sh'),
+  args : [files('check_vector.sh'), pixel_golden, files('vectors/pixel/golden.txt')])
 
 pbrt3_stream = executable('pbrt3_stream', 'pbrt3_stream.c',
   dependencies : zerotwo_static_dep)

@@ -33,11 +33,13 @@ static void test_simd_equals_scalar(void)
         p.k.y = trial % 11 == 0 ? 0u : next32();
         p.shuffle = (int)(next32() & 1u);
         p.scramble = (int)(next32() % 3u);
-        /* widths from 9 bits (n <= 300 fits) to 32; bases anywhere the
-         * range allows, aligned or not */
-        range_bits = 9 + next32() % 24;
+        /* widths from 3 bits to 32 (n shrinks to fit the narrow ones);
+         * bases anywhere the range allows, aligned or not */
+        range_bits = 3 + next32() % 30;
+        if (range_bits < 9 && n > (1u << range_bits))
+            n = 1u << range_bits;
         p.bits = range_bits;
-        base = range_bits == 32 ? next32() % (0xffffffffu - n) : next32() % ((1u << range_bits) - n);
+        base = range_bits == 32 ? next32() % (0xffffffffu - n) : next32() % ((1u << range_bits) - n + 1u);
         if (trial % 3 == 0)
             base &= ~7u;
         if (trial % 5 == 0)
@@ -118,8 +120,6 @@ static void test_low3_tables(void)
 }
 
 /* Eight dimensions of one sample, and the keys of eight dimensions. */
-static uint32_t table[2 * ZT_DIM_WORDS];
-
 static void test_dims_and_keys(void)
 {
     int trial, bad = 0, badk = 0, have = 0;
@@ -128,11 +128,9 @@ static void test_dims_and_keys(void)
         zt_dims a, b;
         float x1[8], x2[8], y1[8], y2[8], v1[8], v2[8];
         int32_t px = (int32_t)next32(), py = (int32_t)next32();
-        uint32_t q, spp_bits = next32() % 20u;
+        uint32_t q, spp_bits = trial % 3 ? next32() % 20u : next32() % 32u; /* tiles below 16 */
         c.words[0] = next32();
         c.words[1] = next32();
-        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
-        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -150,14 +148,22 @@ static void test_dims_and_keys(void)
         q = spp_bits ? next32() % (1u << spp_bits) : 0u;
         if (trial % 7 == 0)
             q = spp_bits ? (1u << spp_bits) - 1u : 0u;
-        zt_fill_dims_2d_scalar(&a, q, x1, y1);
-        zt_fill_dims_1d_scalar(&a, q, v1);
-        if (zt_fill_dims_2d_simd(&a, q, x2, y2))
+        zt_fill_dims_2d_scalar(&a, q, x1, y1, 1);
+        zt_fill_dims_1d_scalar(&a, q, v1, 1);
+        if (zt_fill_dims_2d_simd(&a, q, x2, y2, 1))
             bad |= memcmp(x1, x2, sizeof x1) || memcmp(y1, y2, sizeof y1);
-        if (zt_fill_dims_1d_simd(&a, q, v2))
+        if (zt_fill_dims_1d_simd(&a, q, v2, 1))
             bad |= memcmp(v1, v2, sizeof v1) != 0;
-        zt_fill_dims_2d(&a, q, x2, y2);
+        zt_fill_dims_2d(&a, q, x2, y2, 1);
         bad |= memcmp(x1, x2, sizeof x1) || memcmp(y1, y2, sizeof y1);
+        { /* strided, as into the cache */
+            float sx[8 * 3], sy[8 * 3];
+            int d;
+            zt_fill_dims_2d(&a, q, sx, sy, 3);
+            for (d = 0; d < 8; ++d)
+                bad |= float_bits(sx[3 * d]) != float_bits(x1[d]) ||
+                       float_bits(sy[3 * d]) != float_bits(y1[d]);
+        }
     }
     CHECK(!badk, "the keys of eight dimensions equal zt_keys_from's");
     CHECK(!bad, "the eight-dimension fills equal the scalar definition");
@@ -180,8 +186,6 @@ static void test_queries(void)
         unsigned spp_bits = next32() % 32u;
         c.words[0] = next32();
         c.words[1] = next32();
-        zt_dim_words(c.words, table); /* the scalar path reads it, AVX2 hashes */
-        c.table = trial % 3 ? table : NULL;
         c.blue = (int)(trial & 1);
         c.pixel_bits = spp_bits;
         c.blue_shift = c.blue ? zt_blue_shift(spp_bits) : 0u;
@@ -202,10 +206,17 @@ static void test_queries(void)
             bad |= n && memcmp(f, g, n * sizeof f[0]) != 0;
         zt_query_2d(&c, n, x, y, q, dim, b);
         bad |= n && memcmp(a, b, n * sizeof a[0]) != 0;
-        for (e = 0; e < n; ++e) { /* and the query equals its pattern */
+        for (e = 0; e < n; ++e) { /* and the query equals its pattern, one by one */
             zt_pattern p = zt_query_pattern(&c, x[e], y[e], (uint32_t)dim[e]);
-            zt_float2 v = zt_pattern_2d(&p, (uint32_t)q[e]);
+            zt_float2 v = zt_pattern_2d(&p, (uint32_t)q[e]), w;
+            float u;
             bad |= memcmp(&v, &a[e], sizeof v) != 0;
+            if (zt_query_one_2d_simd(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e], &w))
+                bad |= memcmp(&v, &w, sizeof v) != 0;
+            if (zt_query_one_1d_simd(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e], &u))
+                bad |= memcmp(&u, &f[e], sizeof u) != 0;
+            w = zt_query_one_2d(&c, x[e], y[e], (uint32_t)q[e], (uint32_t)dim[e]);
+            bad |= memcmp(&v, &w, sizeof v) != 0;
         }
     }
     CHECK(!bad, "the query batches equal the scalar definition");

@@ -80,11 +80,13 @@ $(VG_DRV): $(TEST_DRV) tests/fuzz/fuzz.mk
 	printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' "$(abspath $(TEST_DRV))" > $@
 	chmod +x $@
 
-# The same programs as tests/tests.mk's C_TESTS, each run by valgrind,
-# but test_large_n (2^32-point calls: hours under valgrind); the replay
-# without its calls at n near 2^32, whose guarded buffer memcheck reports
-# (a write to PROT_NONE pages, before the fault that moves the window).
-VG_TESTS := $(foreach t,$(filter-out %/test_large_n,$(TEST_BIN)),"$(VALGRIND) $(t)") \
+# The same programs as tests/tests.mk's C_TESTS, each run by valgrind, but
+# test_shuffle, a statistics test (~2 s of arithmetic, minutes under
+# valgrind) whose memory use is the other tests' (zt_pixel_2d into a
+# buffer), and test_large_n (2^32-point calls: hours); the replay without
+# its calls at n near 2^32, whose guarded buffer memcheck reports (a write
+# to PROT_NONE pages, before the fault that moves the window).
+VG_TESTS := $(foreach t,$(filter-out $(B)/tests/test_shuffle $(B)/tests/test_large_n,$(TEST_BIN)),"$(VALGRIND) $(t)") \
   $(foreach v,$(VECTORS),"sh tests/check_vector.sh $(VG_DRV) $(v)") \
   "ZT_FUZZ_HUGE=0 $(VALGRIND) $(FUZZ_REPLAY) $(FUZZ_CORPUS)/*"
 

@@ -385,7 +385,7 @@ static unsigned options_verdict(const zt_options *full, uint32_t size,
         FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (e.scramble < -1 || e.scramble > 2)
         FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
-    if ((e.flags & ~15u) || e.reserved)
+    if ((e.flags & ~15u) || e.reserved) /* 1.1: ZT_FLAG_BLUE_NOISE = 8 */
         FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
     if (e.mode == ZT_MODE_PBRT3 && e.sampled_dimensions < 0)
         FIRST(bad, ZT_ERR_INVALID_ARGUMENT);
