@@ -22,9 +22,10 @@
  * Time: a call costs 2^32 points of the library's own work whatever the
  * windows do, 0.6-2 ns a point: 3-8 s of CPU; the windows add ~25%.  The
  * calls run in two worker processes.  The normal build runs 11 calls
- * (about 50 s of CPU); builds with AddressSanitizer, whose instrumented
- * library is 2-4x slower, run one call of each function with an unrolled
- * loop (about 35 s of CPU).  ZT_LARGE_N=full, usual or quick chooses the
+ * (measured: 48 s of CPU, 28 s on 2 cores); builds with AddressSanitizer,
+ * whose instrumented library is 2-4x slower, run one call of each
+ * function with an unrolled loop (37 s of CPU, 30 s).  ZT_LARGE_N=full,
+ * usual or quick chooses the
  * set, ZT_LARGE_N_WORKERS the number of workers.  Not run under valgrind
  * (hours).  Linux, 64-bit only (a 32-bit process cannot hold the buffer).
  */
