@@ -141,7 +141,10 @@ ZT_API zt_status zt_sampler_create(const zt_options *opt, zt_sampler **out);
  * with a new seed.  PBRT3: as pbrt-v3's Clone(seed): the seed is taken as
  * an int32_t, sign-extended, and given to the RNG's SetSequence.  PIXEL:
  * the same options with `seed` as the seed; values then equal those of a
- * fresh sampler made with that seed.  Leaves s untouched. */
+ * fresh sampler made with that seed.  Leaves s untouched: s is only
+ * read, so any number of threads may clone one shared s at once (and call
+ * the other const queries on it), as long as no thread changes s
+ * meanwhile. */
 ZT_API zt_status zt_sampler_clone(const zt_sampler *s, uint64_t seed,
                                   zt_sampler **out);
 
@@ -241,8 +244,9 @@ ZT_API zt_status zt_sample_2d(const zt_sampler *s, int32_t x, int32_t y,
 /* The same for n independent queries: out[i] is the value of pixel
  * (x[i], y[i]), sample index[i], dimension dim[i].  The form numpy and
  * wavefront renderers use.  n == 0 writes nothing (the pointers may then
- * be NULL).  Every query is checked before anything is written; the
- * first failing query's status is returned and nothing is written. */
+ * be NULL; PBRT3 mode is UNSUPPORTED all the same).  Every query is
+ * checked before anything is written; the first failing query's status
+ * is returned and nothing is written. */
 ZT_API zt_status zt_sample_1d_many(const zt_sampler *s, size_t n,
                                    const int32_t *x, const int32_t *y,
                                    const int64_t *index, const int32_t *dim,

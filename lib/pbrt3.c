@@ -409,8 +409,9 @@ static zt_status pbrt3_request_array(zt_sampler *s, int kind, int32_t n)
     if ((int64_t)p->spp * (n > 1 ? n : 1) > ZT_PBRT3_MAX_TOTAL)
         return ZT_ERR_TOO_LARGE;
     if (idx >= p->cap[kind - 1]) {
-        int32_t cap = p->cap[kind - 1] ? p->cap[kind - 1] * 2 : 4;
+        int32_t cap = p->cap[kind - 1];
         void **list = kind == 1 ? (void **)p->a1d : (void **)p->a2d;
+        cap = cap < INT32_MAX / 2 ? (cap ? cap * 2 : 4) : INT32_MAX;
         list = (void **)realloc(list, (size_t)cap * sizeof(void *));
         if (!list)
             return ZT_ERR_OUT_OF_MEMORY;

@@ -45,8 +45,9 @@ zt_status zt_sample_2d(const zt_sampler *s, int32_t x, int32_t y,
 }
 
 /* Every query of a batch is checked before the first value is written, so
- * a failed call writes nothing.  The first failing query's status wins
- * (queries in order; within one, the order of check_query). */
+ * a failed call writes nothing.  In order: the handle, the arrays (when
+ * n > 0), PBRT3 mode, then the first failing query's status (queries in
+ * order; within one, the order of check_query). */
 static zt_status check_many(const zt_sampler *s, size_t n, const int32_t *x,
                             const int32_t *y, const int64_t *index,
                             const int32_t *dim, const void *out)
@@ -54,18 +55,15 @@ static zt_status check_many(const zt_sampler *s, size_t n, const int32_t *x,
     size_t i;
     if (!zt_valid(s))
         return ZT_ERR_INVALID_ARGUMENT;
+    if (n > 0 && (!x || !y || !index || !dim || !out))
+        return ZT_ERR_INVALID_ARGUMENT; /* with n == 0 they may be NULL */
+    if (s->mode != &zt_mode_pixel)
+        return ZT_ERR_UNSUPPORTED; /* as SPEC.md says, for n == 0 too */
     if (n == 0)
-        return ZT_OK; /* the arrays may then be NULL */
-    if (!x || !y || !index || !dim || !out)
-        return ZT_ERR_INVALID_ARGUMENT;
-    if (s->mode == &zt_mode_pixel) {
-        /* The common case, without a branch per query: spp is a power of
-         * two, so 0 <= index < spp exactly when no bit of index (as
-         * uint64_t: a negative one has the top bit) is at or above it;
-         * dim >= 0 when the OR of all of them is. */
-        if (zt_queries_in_range(n, index, dim, (uint64_t)s->opt.samples_per_pixel))
-            return ZT_OK;
-    }
+        return ZT_OK;
+    /* the common case, without a branch per query (keys.h) */
+    if (zt_queries_in_range(n, index, dim, (uint64_t)s->opt.samples_per_pixel))
+        return ZT_OK;
     for (i = 0; i < n; ++i) { /* find the first failing query's status */
         zt_status st = check_query(s, index[i], dim[i]);
         if (st != ZT_OK)

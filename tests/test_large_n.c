@@ -21,12 +21,11 @@
  *
  * Time: a call costs 2^32 points of the library's own work whatever the
  * windows do, 0.6-2 ns a point: 3-8 s of CPU; the windows add ~25%.  The
- * calls run in two worker processes.  The normal build runs 11 calls
- * (measured: 48 s of CPU, 28 s on 2 cores); builds with AddressSanitizer,
- * whose instrumented library is 2-4x slower, run one call of each
- * function with an unrolled loop (37 s of CPU, 30 s).  ZT_LARGE_N=full,
- * usual or quick chooses the
- * set, ZT_LARGE_N_WORKERS the number of workers.  Not run under valgrind
+ * calls run in two worker processes.  By default (ZT_LARGE_N=quick) one
+ * call of each function with an unrolled loop runs; ZT_LARGE_N=usual
+ * runs 11 calls (measured: 48 s of CPU, 28 s on 2 cores; builds with
+ * AddressSanitizer are 2-4x slower), ZT_LARGE_N=full 24;
+ * ZT_LARGE_N_WORKERS sets the number of workers.  Not run under valgrind
  * (hours).  Linux, 64-bit only (a 32-bit process cannot hold the buffer).
  */
 #if defined(__linux__)
@@ -363,10 +362,12 @@ static double cost(enum kind k)
  * and the largest for zt_sobol02 (4-point loop) and zt_sobol02_owen
  * (8-point loop, kernel.c: n mod 8 = 0 and 7); the same two n for
  * zt_van_der_corput_u32 and the largest for zt_sobol02_u32, whose loops
- * are plain `i < n` ones.  ZT_LARGE_N=full adds every other n >= 2^32 - 4
- * (2^32 - 8 for Owen); ZT_LARGE_N=quick (the default under ASan) keeps
- * one call of each function with an unrolled loop, at n = 2^32 - 1.  Each
- * call costs 2^32 points whatever the windows do. */
+ * are plain `i < n` ones (ZT_LARGE_N=usual; CI runs it once).
+ * ZT_LARGE_N=full adds every other n >= 2^32 - 4 (2^32 - 8 for Owen);
+ * the default, ZT_LARGE_N=quick, keeps one call of each function with an
+ * unrolled loop, at n = 2^32 - 1 (enough to fail on the wrap: every
+ * unrolled loop then passes its bound).  Each call costs 2^32 points
+ * whatever the windows do. */
 static size_t job_list(job *jobs)
 {
     static const job usual[] = {
@@ -385,11 +386,7 @@ static size_t job_list(job *jobs)
     static const job quick[] = {{VDC, 0xffffffffu}, {SOBOL, 0xffffffffu}, {OWEN, 0xffffffffu}};
     const char *env = getenv("ZT_LARGE_N");
     size_t n = 0;
-#ifdef ZT_ASAN
-    int set = 0;
-#else
-    int set = 1;
-#endif
+    int set = 0; /* the quick set unless asked (.ci/run asks for "usual" once) */
     if (env && strcmp(env, "quick") == 0)
         set = 0;
     else if (env && strcmp(env, "usual") == 0)

@@ -274,6 +274,8 @@ static void test_bad_input(void)
     CHECK_STATUS(zt_sample_2d_many(s, 2, xs, xs, neg, ds, oq), ZT_ERR_INVALID_ARGUMENT);
     CHECK_STATUS(zt_sample_2d_many(s, 2, xs, xs, is, bad_d, oq), ZT_ERR_INVALID_ARGUMENT);
     CHECK_STATUS(zt_sample_2d_many(p, 2, xs, xs, is, ds, oq), ZT_ERR_UNSUPPORTED);
+    CHECK_STATUS(zt_sample_2d_many(p, 0, NULL, NULL, NULL, NULL, NULL), ZT_ERR_UNSUPPORTED);
+    CHECK_STATUS(zt_sample_1d_many(p, 2, NULL, xs, is, ds, ov), ZT_ERR_INVALID_ARGUMENT);
     CHECK(ov[0] == 7.0f && ov[1] == 7.0f && oq[0].x == 7.0f && oq[1].y == 7.0f,
           "a failed batch writes nothing (not even its valid first query)");
     CHECK_STATUS(zt_sample_2d_many(s, 2, xs, xs, is, ds, oq), ZT_OK);

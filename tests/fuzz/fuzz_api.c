@@ -1184,7 +1184,8 @@ static void op_sample(world *w, reader *r)
 
 /* zt_sample_1d_many / _2d_many over up to 40 queries (the 8-lane paths and
  * their tails), some invalid: the status of the first failing query (the
- * handle, then NULL arrays, first; n == 0 is ZT_OK), nothing written on
+ * handle, then NULL arrays, then PBRT3 mode (for n == 0 too) first; n == 0
+ * is otherwise ZT_OK), nothing written on
  * failure, and each value the single query's. */
 static void op_sample_many(world *w, reader *r)
 {
@@ -1210,10 +1211,12 @@ static void op_sample_many(world *w, reader *r)
     }
     if (!w->a)
         want = ZT_ERR_INVALID_ARGUMENT;
+    else if (n > 0 && null_which >= 1 && null_which <= 5)
+        want = ZT_ERR_INVALID_ARGUMENT;
+    else if (m->mode == ZT_MODE_PBRT3)
+        want = ZT_ERR_UNSUPPORTED; /* for n == 0 too */
     else if (n == 0)
         want = ZT_OK;
-    else if (null_which >= 1 && null_which <= 5)
-        want = ZT_ERR_INVALID_ARGUMENT;
     else
         for (i = 0; i < n && want == ZT_OK; ++i)
             want = query_verdict(m, index[i], dim[i]);
