@@ -614,14 +614,9 @@ static inline ZT_TARGET_AVX2 V4 owen_rev_x4(V4 x, V4 key)
 static inline ZT_TARGET_AVX2 uint32_t one_index(const zt_query_config *c, int32_t x, int32_t y,
                                                 uint32_t q, uint32_t dim, V4 *kxy)
 {
-    uint32_t X = (uint32_t)x, Y = (uint32_t)y, g = q, hi, perm, f;
+    uint32_t X, Y, g, hi, perm, f;
     V4 uv, u, v, mix, keys;
-    if (c->blue) {
-        X >>= c->blue_shift;
-        Y >>= c->blue_shift;
-        if (c->blue_shift)
-            g |= zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
-    }
+    g = zt_query_place(c, x, y, &X, &Y) | q;
     hi = g >> 3;
     {
         uint32_t a = zt_dim_word_a(c->words, dim), b = zt_dim_word_b(c->words, dim);
@@ -795,16 +790,10 @@ int zt_fill_dims_2d_simd(const zt_dims *p, uint32_t q, float *xs, float *ys, siz
 int zt_keys_dims_simd(const zt_query_config *c, int32_t x, int32_t y, uint32_t dim0,
                       zt_dims *out)
 {
-    uint32_t X = (uint32_t)x, Y = (uint32_t)y;
+    uint32_t X, Y;
     if (!have_avx2())
         return 0;
-    out->base = 0;
-    if (c->blue) {
-        X >>= c->blue_shift;
-        Y >>= c->blue_shift;
-        if (c->blue_shift)
-            out->base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
-    }
+    out->base = zt_query_place(c, x, y, &X, &Y);
     keys_dims_avx2(c, X, Y, dim0, out);
     out->bits = c->bits;
     out->shuffle = c->shuffle;

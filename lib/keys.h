@@ -128,18 +128,28 @@ typedef struct zt_query_config {
  * pixel of a tile shares its coarse digits), and the low-frequency share
  * of the demo scene's error was higher (at 2, 8, 16 spp, mean over four
  * seeds: 0.55, 0.76, 0.87 against 0.50, 0.64, 0.74). */
+/* Where pixel (x, y) sits for c: *X, *Y what its keys are hashed from
+ * (the pixel, or with blue noise its tile), the return value the base of
+ * its index (0, or with blue noise its Morton place in the tile above
+ * the pixel's bits).  Every path, scalar and AVX2, places pixels here. */
+static inline uint32_t zt_query_place(const zt_query_config *c, int32_t x, int32_t y,
+                                      uint32_t *X, uint32_t *Y)
+{
+    *X = (uint32_t)x;
+    *Y = (uint32_t)y;
+    if (!c->blue)
+        return 0;
+    *X >>= c->blue_shift;
+    *Y >>= c->blue_shift;
+    return c->blue_shift ? zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits : 0u;
+}
+
 static inline zt_pattern zt_query_pattern(const zt_query_config *c, int32_t x, int32_t y,
                                           uint32_t dim)
 {
     zt_pattern p;
-    uint32_t X = (uint32_t)x, Y = (uint32_t)y;
-    p.base = 0;
-    if (c->blue) {
-        X >>= c->blue_shift;
-        Y >>= c->blue_shift;
-        if (c->blue_shift)
-            p.base = zt_tile_morton(x, y, c->blue_shift) << c->pixel_bits;
-    }
+    uint32_t X, Y;
+    p.base = zt_query_place(c, x, y, &X, &Y);
     p.k = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), X, Y);
     if (c->blue) { /* one scramble per dimension for the whole image */
         zt_keys g = zt_keys_from(zt_dim_word_a(c->words, dim), zt_dim_word_b(c->words, dim), 0, 0);

@@ -118,14 +118,13 @@ static void pixel_destroy(zt_sampler *s)
     s->data = NULL;
 }
 
-/* An array of n values of kind (1 or 2), index idx, for spp 2^spp_bits:
+/* An array of n values of kind (1 or 2), for spp 2^spp_bits:
  * its configuration and buffer.  On failure nothing is left allocated. */
 static zt_status array_init(const zt_sampler *s, const pixel_data *p, pixel_array *a,
-                            int kind, int32_t idx, int32_t n)
+                            int kind, int32_t n)
 {
     size_t elem = kind == 1 ? sizeof(float) : sizeof(zt_float2);
     unsigned log_n = n > 0 ? zt_log2_pow2((uint64_t)n) : 0u;
-    (void)idx;
     memset(a, 0, sizeof *a);
     a->n = n;
     a->block = n > 0 && n <= ZT_ARRAY_BLOCK_MAX ? ZT_BLOCK : 1u;
@@ -157,7 +156,7 @@ static zt_status pixel_clone(const zt_sampler *src, zt_sampler *dst, uint64_t se
             return ZT_ERR_OUT_OF_MEMORY;
         }
         for (i = 0; i < n; ++i)
-            if (array_init(dst, q, &q->arr[k][i], k + 1, i, src->array_size[k][i]) != ZT_OK) {
+            if (array_init(dst, q, &q->arr[k][i], k + 1, src->array_size[k][i]) != ZT_OK) {
                 pixel_free(q, k == 0 ? i : src->n_arrays[0], k == 1 ? i : 0);
                 return ZT_ERR_OUT_OF_MEMORY;
             }
@@ -185,7 +184,7 @@ static zt_status pixel_request_array(zt_sampler *s, int kind, int32_t n)
         p->arr[kind - 1] = list;
         p->cap[kind - 1] = cap;
     }
-    return array_init(s, p, &p->arr[kind - 1][idx], kind, idx, n);
+    return array_init(s, p, &p->arr[kind - 1][idx], kind, n);
 }
 
 static void pixel_start_pixel(zt_sampler *s)
