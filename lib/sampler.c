@@ -27,10 +27,11 @@ static zt_status done(zt_sampler *s, zt_status st)
  * it was reached). */
 static void set_index(zt_sampler *s, int64_t index)
 {
+    int ready = index < s->opt.samples_per_pixel;
     s->index = index;
-    s->ready = index < s->opt.samples_per_pixel;
-    s->tag = s->ready ? zt_pixel_tag(index, s->sequential) : ZT_TAG_NONE;
-    s->slot = s->ready ? zt_pixel_slot(index, s->sequential) : 0u;
+    s->ready = ready;
+    s->tag = ready ? zt_pixel_tag(index, s->sequential) : ZT_TAG_NONE;
+    s->slot = zt_pixel_slot(index, s->sequential); /* unused when not ready */
 }
 
 static void free_generic(zt_sampler *s)
@@ -214,8 +215,6 @@ static void reset_sample(zt_sampler *s)
 
 int zt_start_next_sample(zt_sampler *s)
 {
-    int64_t i;
-    int ready;
     if (!zt_valid(s))
         return 0;
     if (!s->started) {
@@ -225,17 +224,10 @@ int zt_start_next_sample(zt_sampler *s)
     reset_sample(s);
     s->sequential = 1;
     /* As pbrt-v3's ++currentPixelSampleIndex, past the end too (so that
-     * zt_sample_number equals its CurrentSampleNumber); saturating.  This
-     * is set_index for a sequential sample, without its branches: it runs
-     * once per sample of every pixel loop. */
-    i = s->index + (s->index < INT64_MAX);
-    ready = i < s->opt.samples_per_pixel;
-    s->index = i;
-    s->ready = ready;
-    s->tag = ready ? zt_pixel_tag(i, 1) : ZT_TAG_NONE;
-    s->slot = (uint32_t)i % ZT_BLOCK; /* unused when not ready */
+     * zt_sample_number equals its CurrentSampleNumber); saturating. */
+    set_index(s, s->index + (s->index < INT64_MAX));
     s->last_error = ZT_OK;
-    return ready;
+    return s->ready;
 }
 
 int zt_set_sample_number(zt_sampler *s, int64_t index)
